@@ -63,6 +63,7 @@ $(VENV)/.installed: pyproject.toml constraints.txt
 	@$(VENV)/bin/pip install --upgrade pip >$(VENV)/pip.log 2>&1 && \
 	  $(VENV)/bin/pip install -c constraints.txt -e '.[test,docs]' >>$(VENV)/pip.log 2>&1 || \
 	  { tail -n 15 $(VENV)/pip.log >&2; echo "hdgear: error: pip install failed; the whole log is $(VENV)/pip.log" >&2; exit 1; }
+	@$(VENV)/bin/python -m compileall -q generator >/dev/null   # cached byte code: the fast commands start faster
 	@touch $@
 
 # OpenSCAD (installed where missing), and one line where it is not the version the tests ran with.
@@ -176,6 +177,7 @@ bench: $(VENV)/.installed | openscad
 	$(PY) benchmarks/bench_geometry.py
 	$(PY) benchmarks/bench_meshing.py
 	$(PY) benchmarks/bench_design.py
+	$(PY) benchmarks/bench_startup.py
 	$(PY) benchmarks/bench_profiles.py
 	$(PY) benchmarks/bench_render.py --config $(CONFIG)
 

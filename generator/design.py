@@ -30,6 +30,7 @@ import numpy as np
 
 from .errors import ConfigError, GeometryError
 from .involute import InternalGear
+from .roots import brent_root
 
 #: The thinnest flexspline wall the design builds [mm]: below it the emitted ring (inner wall
 #: and root lands rounded to output.precision) is no longer a clean solid, and nothing makes it.
@@ -602,9 +603,8 @@ class Design:
         base = emitted.pitch_radius + cs.mod * (emitted.profile_shift + emitted.addendum)   # root without clearance
         if psi_root <= 1e-9:
             # The space closes where inv(alpha) = psi(r_b): at r_b / cos(alpha).
-            from scipy.optimize import brentq
             psi_b = float(emitted.space_half_angle(emitted.base_radius))
-            alpha = brentq(lambda a: math.tan(a) - a - psi_b, 0.0, 0.5 * math.pi - 1e-9)
+            alpha = brent_root(lambda a: math.tan(a) - a - psi_b, 0.0, 0.5 * math.pi - 1e-9)
             c_max = emitted.base_radius / math.cos(alpha) - base
             if gs["circular_spline.clearance"] is not None and c_max > 0:
                 raise ConfigError(f"circular_spline.clearance: must be below {c_max:.4f} mm for this circular spline "

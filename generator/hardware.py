@@ -31,6 +31,7 @@ import math
 import numpy as np
 
 from .wave import DualDisk, WaveGenerator
+from .roots import brent_root
 
 #: Smallest and largest wrap angle [deg] :func:`wrap_for_disk` searches (the config's range).
 WRAP_SEARCH_DEG = (0.01, 85.0)
@@ -92,9 +93,7 @@ def wrap_for_disk(w0: float, r_m: float, t: float, diameter: float) -> float:
         raise ValueError(f"a disk of {diameter:g} mm cannot wrap this flexspline: the dual-disk's disk is "
                          f"{dmin:.2f} to {dmax:.2f} mm across for wrap angles {WRAP_SEARCH_DEG[0]:g} to "
                          f"{WRAP_SEARCH_DEG[1]:g} deg")
-    from scipy.optimize import brentq   # here: scipy costs 0.2 s to import
-
-    return brentq(lambda c: 2 * disk_circle(w0, r_m, t, c)[1] - diameter, lo, hi, xtol=1e-14, rtol=1e-14)
+    return brent_root(lambda c: 2 * disk_circle(w0, r_m, t, c)[1] - diameter, lo, hi, xtol=1e-14, rtol=1e-14)
 
 
 def disk_bearings_that_fit(w0: float, r_m: float, t: float, bearings) -> list[tuple[str, float]]:

@@ -27,6 +27,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from .roots import brent_root
+
 
 def inv(a):
     """Involute function inv(a) = tan(a) - a [rad]."""
@@ -164,9 +166,7 @@ class ExternalTooth(_InvoluteGear):
 
             lo_r = r_f + 1e-9
             if rho_f > 1e-6 and g(lo_r) < 0 < g(hi_r):
-                from scipy.optimize import brentq   # here: scipy costs 0.2 s to import
-
-                r_t = brentq(g, lo_r, hi_r, xtol=1e-14)
+                r_t = brent_root(g, lo_r, hi_r, xtol=1e-14)
                 p, n = self._flank(r_t)
                 c = p + rho_f * n
                 ang = math.atan2(c[0], c[1])  # polar angle from the axis, towards +x
