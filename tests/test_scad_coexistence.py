@@ -1,10 +1,11 @@
 """The SCAD library beside other libraries: BOSL2 and Debian's openscad-mcad.
 
 * No public name of the library (every `function name(` / `module name(` without a leading
-  underscore in scad/*.scad) is one of BOSL2's public function or module names, listed in
-  tests/data/bosl2_public_names.txt (BOSL2 is on no package registry, so the list is checked in;
-  that file says where it came from), and every public name carries the `hd_` prefix and every
-  private one `_hd_`, so a name of ours cannot shadow a BOSL2 one or be shadowed by it.
+  underscore in scad/*.scad) is one of BOSL2's public function, module or constant names, listed
+  in tests/data/bosl2_public_names.txt (BOSL2 is on no package registry, so the list is checked in;
+  that file says where it came from, and scripts/bosl2_names.py refreshes it from a checkout), and
+  every public name carries the `hd_` prefix and every private one `_hd_`, so a name of ours
+  cannot shadow a BOSL2 one or be shadowed by it.
 * The library included beside MCAD's involute_gears.scad (installed with the openscad-mcad
   package: `make test` installs it), in either order and with `use` as well as `include`: both
   libraries' gears come out exactly as each does alone (the same exported SVG), with no warning.
@@ -31,8 +32,8 @@ MCAD = next((d for d in MCAD_DIRS if (d / "involute_gears.scad").exists()), None
 DEF = re.compile(r"^(function|module)\s+([A-Za-z_][A-Za-z0-9_]*)\s*\(", re.M)
 
 
-def library_names() -> set[str]:
-    return {name for f in SCAD.glob("*.scad") for _, name in DEF.findall(f.read_text())}
+def library_names(scad_dir: Path = SCAD) -> set[str]:
+    return {name for f in scad_dir.glob("*.scad") for _, name in DEF.findall(f.read_text())}
 
 
 def bosl2_names() -> set[str]:
@@ -40,21 +41,79 @@ def bosl2_names() -> set[str]:
     return {ln for ln in lines if ln and not ln.startswith("#")}
 
 
+def bosl2_clashes(scad_dir: Path = SCAD) -> list[str]:
+    """Our public names (no leading underscore) that BOSL2 defines too."""
+    return sorted({n for n in library_names(scad_dir) if not n.startswith("_")} & bosl2_names())
+
+
 def test_bosl2_list_is_a_real_list():
     names = bosl2_names()
-    # the names that clashed before the prefix, and BOSL2's best-known gear modules
+    # the names that clashed before the prefix, BOSL2's best-known gear modules, and one or two
+    # names from each group of BOSL2 files (std.scad's parts, threads and screws, parts, data)
     for known in ("spur_gear", "spur_gear2d", "ring_gear", "ring_gear2d", "rack", "pitch_radius",
-                  "outer_radius", "root_radius"):
+                  "outer_radius", "root_radius", "gear_dist", "worm_gear",
+                  "cuboid", "cyl", "attachable", "move", "xcopies", "rect", "stroke", "offset_sweep",
+                  "path_sweep", "vnf_polyhedron", "bezier_curve", "region_parts", "struct_set",
+                  "str_join", "is_def", "lerp", "UP", "EPSILON",
+                  "threaded_rod", "thread_helix", "screw", "sp_neck", "nema_stepper_motor"):
         assert known in names, known
+    assert len(names) > 800
     assert all(re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", n) for n in names)
 
 
 def test_no_public_name_is_a_bosl2_name():
     ours = {n for n in library_names() if not n.startswith("_")}
     assert len(ours) > 30
-    clash = sorted(ours & bosl2_names())
+    clash = bosl2_clashes()
     assert not clash, f"public names that BOSL2 defines too: {clash}"
     assert all(n.startswith("hd_") for n in ours), sorted(n for n in ours if not n.startswith("hd_"))
+
+
+def test_a_bosl2_name_in_the_library_is_caught(tmp_path):
+    """The clash check itself works: a copy of the library given BOSL2 names fails it."""
+    lib = tmp_path / "scad"
+    shutil.copytree(SCAD, lib)
+    f = sorted(lib.glob("*.scad"))[0]
+    f.write_text(f.read_text() + "\nfunction pitch_radius(mod, teeth) = mod * teeth / 2;\n"
+                 "module  cuboid (size) { cube(size, center = true); }\n"
+                 "module _private_helper() { }\n"          # private: not a public name
+                 "    function hull(points) = points;\n")  # indented: local, not top level
+    assert bosl2_clashes(lib) == ["cuboid", "pitch_radius"]
+    assert bosl2_clashes(SCAD) == []
+
+
+def test_refresh_script_applies_the_listed_rule(tmp_path):
+    """scripts/bosl2_names.py (which refreshes the list from a BOSL2 checkout) reads a file the way
+    the list's header says: top-level defs and docsgen headers with aliases, no `_` or `$` names."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("bosl2_names", ROOT / "scripts" / "bosl2_names.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    text = "\n".join([
+        "// Function: is_int()",
+        "// Alias: is_integer()",
+        "// Function&Module: half_of()",
+        "// Constant: INCH",
+        "/// Function: _internal_doc()",
+        "function is_int(n) = is_finite(n) && n == round(n);",
+        "module no_children(count) { module nested() {} }",
+        "    function indented(x) = x;",
+        "function _private(x) = x;",
+        "$slop = 0.1;",
+        "//   function example_in_a_comment(x) = x;",
+    ])
+    assert mod.names_in_text(text) == {"is_int", "is_integer", "half_of", "INCH", "no_children"}
+    # a fake checkout: the script writes a list that reads back with the same names
+    for name in ("std.scad", "gears.scad"):
+        (tmp_path / name).write_text("module spur_gear(teeth) {}\nfunction pitch_radius(m, t) = m * t / 2;\n"
+                                     if name == "gears.scad" else "// LibFile: std.scad\n")
+    out = tmp_path / "names.txt"
+    assert mod.main([str(tmp_path), "--out", str(out)]) == 0
+    lines = [ln for ln in out.read_text().splitlines() if not ln.startswith("#")]
+    assert lines == ["pitch_radius", "spur_gear"]
+    assert mod.main([str(tmp_path), "--out", str(out), "--check"]) == 0
+    out.write_text("spur_gear\n")
+    assert mod.main([str(tmp_path), "--out", str(out), "--check"]) == 1
 
 
 def test_every_private_name_is_prefixed():
