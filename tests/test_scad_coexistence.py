@@ -49,15 +49,19 @@ def bosl2_clashes(scad_dir: Path = SCAD) -> list[str]:
 def test_bosl2_list_is_a_real_list():
     names = bosl2_names()
     # the names that clashed before the prefix, BOSL2's best-known gear modules, and one or two
-    # names from each group of BOSL2 files (std.scad's parts, threads and screws, parts, data)
+    # names from each BOSL2 file group (std.scad's parts, threads and screws, parts, modelling, data)
     for known in ("spur_gear", "spur_gear2d", "ring_gear", "ring_gear2d", "rack", "pitch_radius",
                   "outer_radius", "root_radius", "gear_dist", "worm_gear",
                   "cuboid", "cyl", "attachable", "move", "xcopies", "rect", "stroke", "offset_sweep",
                   "path_sweep", "vnf_polyhedron", "bezier_curve", "region_parts", "struct_set",
                   "str_join", "is_def", "lerp", "UP", "EPSILON",
-                  "threaded_rod", "thread_helix", "screw", "sp_neck", "nema_stepper_motor"):
+                  "threaded_rod", "thread_helix", "screw", "nut", "torx_mask", "sp_neck",
+                  "nema_stepper_motor", "ball_bearing", "knuckle_hinge", "dovetail", "slider",
+                  "cubetruss", "sparse_wall", "wire_bundle", "regular_polyhedron", "nurbs_curve",
+                  "metaballs", "isosurface", "map", "f_add", "ring_hook", "turtle3d",
+                  "manfrotto_rc2_plate", "modular_hose", "knurled_cylinder"):
         assert known in names, known
-    assert len(names) > 800
+    assert len(names) > 1000
     assert all(re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", n) for n in names)
 
 
