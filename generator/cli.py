@@ -222,6 +222,12 @@ def _cs_label(cs: dict, fmt: str = ".6f") -> str:
 
 def cmd_check(args) -> int:
     gs = _load(args)
+    from .design import design_of
+    from .model import build_model
+    build_model(gs)   # the kit and the build volume: check refuses what scad and bom refuse
+    advice = design_of(gs).material_advice()
+    if advice:
+        print(f"hdgear: warning: {advice}", file=sys.stderr)
     from .analysis.meshing import check
     ok, s = check(gs, args.phases)
     cs = s["circular_spline"]

@@ -650,8 +650,9 @@ class Design:
 
     # --- what a build warns about ------------------------------------------------------
     def warnings(self, cup, kit, cs_radius: float) -> list[str]:
-        """Overstrain, walls thinner than two nozzle widths, parts larger than the build volume,
-        a rim too narrow for mounting holes."""
+        """Overstrain, a flexspline material the guide advises against, walls thinner than two
+        nozzle widths, a rim too narrow for mounting holes. (A part larger than the build volume
+        is an error: :meth:`check_build_volume`.)"""
         from .analysis.strain import strain_summary   # the strain is physics above the geometry
         gs = self.gs
         out = []
@@ -664,17 +665,60 @@ class Design:
                         ("diaphragm", cup.diaphragm)):
             if v < wall - 1e-9:
                 out.append(f"the {what} is {v:.3f} mm, thinner than two nozzle widths ({wall:g} mm)")
-        bx, by, bz = gs["printing.build_x"], gs["printing.build_y"], gs["printing.build_z"]
-        sizes = {"circular spline": (2 * cs_radius, 2 * cs_radius, gs["flexspline.width"]),
-                 "flexspline": (2 * gs.tooth.tip_radius, 2 * gs.tooth.tip_radius, cup.length + gs["flexspline.width"])}
-        for what, (x, y, z) in sizes.items():
-            if x > min(bx, by) or z > bz:
-                out.append(f"the {what} ({x:.0f} x {y:.0f} x {z:.0f} mm) does not fit the build volume "
-                           f"{bx:g} x {by:g} x {bz:g} mm")
+        advice = self.material_advice()
+        if advice:
+            out.append(advice)
         if self.mounting_holes(self.circular_spline.root_radius)[0] == 0:
             out.append(f"the circular spline's {self.rim_width:g} mm rim (circular_spline.rim_width) is too narrow "
                        f"for mounting holes of at least {HOLE_MIN_MM:g} mm: it has none")
         return out
+
+
+    # --- what a maker is told before printing: the build volume, the flexspline's material ----------
+    def check_build_volume(self, sizes: dict) -> None:
+        """Refuse a gear set with a printable part larger than the build volume (printing.build_x, _y, _z).
+
+        ``sizes``: each part's (x, y, z) as it lies on the bed [mm]
+        (:func:`generator.printsize.print_sizes`). A part fits when z <= build_z and its footprint
+        fits the bed either way round (a slicer turns it by 90 deg): the longer side along the
+        longer bed axis, the shorter along the shorter. One line names the first field that is too
+        small, the largest part that needs more and its size (and the other fields too small), so
+        one change makes every part fit.
+        """
+        from .printinfo import ORIENTATION
+        gs = self.gs
+        bed = {"printing.build_x": gs["printing.build_x"], "printing.build_y": gs["printing.build_y"]}
+        (long_f, long_v), (short_f, short_v) = sorted(bed.items(), key=lambda kv: -kv[1])
+        limits = {long_f: long_v, short_f: short_v, "printing.build_z": gs["printing.build_z"]}
+        need = {}   # field -> (largest size it must hold, the part)
+        for part, (x, y, z) in sizes.items():
+            for f, v in ((long_f, max(x, y)), (short_f, min(x, y)), ("printing.build_z", z)):
+                if v > limits[f] + 1e-9 and v > need.get(f, (0.0, ""))[0]:
+                    need[f] = (v, part)
+        if not need:
+            return
+        field = next(f for f in ("printing.build_x", "printing.build_y", "printing.build_z") if f in need)
+        v, part = need[field]
+        x, y, z = sizes[part]
+        also = "".join(f"; {f} too: at least {_mm_up(w)} mm for the {p.replace('_', ' ')}"
+                       for f, (w, p) in need.items() if f != field)
+        raise ConfigError(f"{field}: must be at least {_mm_up(v)} mm for the {part.replace('_', ' ')} "
+                          f"({_mm_up(x)} x {_mm_up(y)} x {_mm_up(z)} mm as printed, "
+                          f"{ORIENTATION.get(part, 'as generated')}{also}), got {limits[field]:g}")
+
+    def material_advice(self) -> str | None:
+        """The line for a flexspline material the guide advises against (PLA; docs/printing.md,
+        Materials), with the reason; None for the others."""
+        gs = self.gs
+        if gs["flexspline.material"] != "PLA":
+            return None
+        from .analysis.strain import strain_summary
+        st = strain_summary(gs)
+        margin = st["allowable_pct"] / st["peak_strain_pct"]
+        return (f"flexspline.material: PLA is advised against for the flexspline (docs/printing.md, Materials): "
+                f"its margin of {margin:.1f} on the nominal bending strain is {margin / 2:.1f} to {margin / 1.5:.1f} "
+                f"at the tooth roots (x1.5 to 2), it cracks without warning, and it creeps at room temperature "
+                f"into a permanent oval; print it in PETG or TPU 95A")
 
 
 def circular_teeth_error(z1: int, z2: int) -> ConfigError:
@@ -686,6 +730,11 @@ def circular_teeth_error(z1: int, z2: int) -> ConfigError:
     return ConfigError(f"circular_spline.teeth: must be greater than flexspline.teeth by 2, 4, 6 or 8 "
                        f"({', '.join(str(z1 + k) for k in (2, 4, 6, 8))}: a two-lobe wave generator needs an even "
                        f"z2 - z1), got {z2}")
+
+
+def _mm_up(v: float) -> str:
+    """A size in mm for a message, rounded up to 0.01 mm (so that the value named fits)."""
+    return f"{math.ceil(v * 100 - 1e-6) / 100:g}"
 
 
 def thin_rows(rho: np.ndarray, psi: np.ndarray, tol: float) -> np.ndarray:

@@ -431,7 +431,11 @@ def build_model(gs: GearSet, command: str = "") -> GearModel:
     t = coupons["teeth"]
     keep = [i for i, b in enumerate(t["backlash"]) if design.circular_spline_fits(b)]
     coupons["teeth"] = {**t, "values": [t["values"][i] for i in keep], "backlash": [t["backlash"][i] for i in keep]}
-    return replace(model, housing=housing_kit(model), coupons=coupons)
+    model = replace(model, housing=housing_kit(model), coupons=coupons)
+    # every printable part must fit the build volume (one line naming the field, before a file is written)
+    from .printsize import print_sizes
+    design.check_build_volume(print_sizes(model))
+    return model
 
 
 def emitted_space(design) -> np.ndarray:

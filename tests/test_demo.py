@@ -46,6 +46,7 @@ from generator.config import ConfigError, load_config
 from generator.emit.scad import emit
 from generator.hardware import disk_circle, inner_wall_point, wrap_for_disk
 from generator.model import build_model
+from generator.printsize import print_sizes
 from generator.wave import WAVE_TYPES
 from mesh_util import cylinder, polygons, solid
 from openscad_util import OPENSCAD, needs_openscad, render
@@ -281,6 +282,7 @@ def test_parts_lie_flat_and_fit_the_build_volume(kits, kind):
     k = kits[kind]
     gs = k["model"].gear_set
     box = np.array([gs["printing.build_x"], gs["printing.build_y"], gs["printing.build_z"]])
+    sizes = print_sizes(k["model"])
     for part in PRINTED:
         mesh = k["stl"][part]
         assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0, part
@@ -288,6 +290,10 @@ def test_parts_lie_flat_and_fit_the_build_volume(kits, kind):
         assert abs(lo[2]) < 1e-6, (part, lo)                         # on the bed
         size = hi - lo
         assert np.all(size <= box), (part, size)
+        # the size the build-volume check judges (generator/printsize.py) is the mesh's (float32 STL), or up to
+        # 0.03 mm more (OpenSCAD's polygons lie inside their circles)
+        assert np.all(np.array(sizes[part]) - size >= -1e-4), (part, sizes[part], size)
+        assert np.all(np.array(sizes[part]) - size <= 0.03), (part, sizes[part], size)
         # a flat bottom: downward faces at z = 0 carry the part
         v = mesh.vertices[mesh.faces]
         bottom = np.all(np.abs(v[:, :, 2]) < 1e-6, axis=1) & (mesh.face_normals[:, 2] < -0.999)

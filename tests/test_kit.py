@@ -29,6 +29,7 @@ from generator.emit.scad import emit
 from generator.kit import LEDGE, NEMA17, housing_kit
 from generator.model import build_model
 from generator.printinfo import stl_volume
+from generator.printsize import print_sizes
 from mesh_util import cylinder, solid
 from openscad_util import OPENSCAD, render
 
@@ -62,12 +63,16 @@ def test_kit_parts_are_printable(kit):
     gs = kit["model"].gear_set
     box = np.array([gs["printing.build_x"], gs["printing.build_y"], gs["printing.build_z"]])
     need = 2 * gs["printing.nozzle"]
+    sizes = print_sizes(kit["model"])
     print()
     for part in KIT + COUPONS:
         mesh = kit["mesh"][part]
         assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0, part
         lo, hi = mesh.bounds
         assert abs(lo[2]) < 1e-6 and np.all(hi - lo <= box), (part, lo, hi)
+        # the size the build-volume check judges (generator/printsize.py): the mesh's, or up to 0.03 mm more
+        gap = np.array(sizes[part]) - (hi - lo)
+        assert np.all(gap >= -1e-4) and np.all(gap <= 0.03), (part, sizes[part], hi - lo)
         v = mesh.vertices[mesh.faces]
         bottom = np.all(np.abs(v[:, :, 2]) < 1e-6, axis=1) & (mesh.face_normals[:, 2] < -0.999)
         assert mesh.area_faces[bottom].sum() > 0.5 * (hi[0] - lo[0]) * 2, part      # stands on a flat face
