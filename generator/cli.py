@@ -60,6 +60,8 @@ def _load(args, full: bool = True):
     d = design_of(gs)
     if full:
         d.check()
+        from .model import build_model
+        build_model(gs)   # the kit around the gears and the build volume (a few ms), as scad judges them
     else:
         d.check_geometry()
     return gs
@@ -223,8 +225,6 @@ def _cs_label(cs: dict, fmt: str = ".6f") -> str:
 def cmd_check(args) -> int:
     gs = _load(args)
     from .design import design_of
-    from .model import build_model
-    build_model(gs)   # the kit and the build volume: check refuses what scad and bom refuse
     advice = design_of(gs).material_advice()
     if advice:
         print(f"hdgear: warning: {advice}", file=sys.stderr)

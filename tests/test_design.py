@@ -202,7 +202,9 @@ def _overrides(g: dict) -> list[str]:
            f"wave_generator.max_deformation={g['wave_generator.max_deformation'] * m:g}",
            f"circular_spline.backlash={g['circular_spline.backlash']}",
            f"flexspline.wall_thickness={g['flexspline.wall_thickness']}",
-           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", "flexspline.width=20"]
+           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", "flexspline.width=20",
+           # large gear sets too render here (the build volume's own refusal: test_maker_checks.py)
+           "printing.build_x=2000", "printing.build_y=2000", "printing.build_z=2000"]
     if g["circular_spline.clearance"] is not None:
         out.append(f"circular_spline.clearance={g['circular_spline.clearance'] * m:g}")
     if g["circular_spline.rim_width"] is not None:

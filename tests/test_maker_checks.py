@@ -1,7 +1,7 @@
 """What hdgear tells a maker before the long prints (issue 8): the build volume and the flexspline's material.
 
 * every printable part must fit printing.build_x, _y, _z as it lies on the bed: at the part's
-  own size each command accepts the gear set, 0.01 mm below it ``check``, ``scad`` and ``bom``
+  own size each command accepts the gear set, 0.01 mm below it ``check``, ``backlash``, ``scad`` and ``bom``
   refuse it with the same one line naming the field, the part and its size, exit 2, and
   ``scad`` writes nothing; a part's footprint may be turned by 90 deg on the bed. The sizes
   judged are compared with the rendered meshes in test_demo.py and test_kit.py;
@@ -34,7 +34,7 @@ def sizes():
 
 def _judge(capsys, tmp_path, *overrides):
     sets = [a for o in overrides for a in ("--set", o)]
-    out = {c: cli(capsys, c, DEMO, *sets) for c in ("check", "bom")}
+    out = {c: cli(capsys, c, DEMO, *sets) for c in ("check", "backlash", "bom")}
     folder = tmp_path / "out"
     out["scad"] = cli(capsys, "scad", DEMO, "--out", str(folder), *sets)
     return out, folder.exists()
@@ -63,12 +63,12 @@ def test_build_volume_neighbours(capsys, tmp_path, sizes, field, axis, others):
     at = f"{need:.2f}"      # the sizes are multiples of 0.01 mm here, the message's rounding
     assert float(at) >= need - 1e-9
     out, wrote = _judge(capsys, tmp_path, f"{field}={at}", *others)
-    for cmd in ("check", "bom", "scad"):
+    for cmd in ("check", "backlash", "bom", "scad"):
         assert out[cmd][0] == 0, (cmd, out[cmd][2])
     assert wrote
     below = f"{float(at) - 0.01:.2f}"
     out, wrote = _judge(capsys, tmp_path / "b", f"{field}={below}", *others)
-    lines = {cmd: out[cmd][2].strip().splitlines() for cmd in ("check", "bom", "scad")}
+    lines = {cmd: out[cmd][2].strip().splitlines() for cmd in ("check", "backlash", "bom", "scad")}
     for cmd, err in lines.items():
         assert out[cmd][0] == 2 and len(err) == 1, (cmd, err)
         assert err[0] == lines["check"][0], (cmd, err)
