@@ -78,6 +78,8 @@ def _env() -> jinja2.Environment:
     env.filters["num"] = lambda v, d=4: format_number(v, d)
     env.filters["rows"] = format_rows
     env.filters["step"] = lambda v, preferred, d=4: slider_step(v, preferred, d)
+    from ..guide import STEPS   # the assembly guide's steps, for assembly.scad's `step`
+    env.globals["guide_steps"] = STEPS
     return env
 
 
