@@ -47,7 +47,7 @@ SOURCES  := $(wildcard generator/*.py generator/*/*.py templates/*.j2 scad/*.sca
 # Newer OpenSCAD (after 2021.01) has the much faster Manifold backend: use it where present.
 OPENSCAD_FLAGS = $(shell $(OPENSCAD) --help 2>&1 | grep -q -- '--backend' && echo --backend=manifold)
 
-.PHONY: all scad stl png dxf gif docs test bench upgrade clean venv openscad test-tools FORCE 3mf slice summary
+.PHONY: all scad stl png dxf gif docs test bench upgrade clean venv openscad test-tools FORCE 3mf slice summary guide
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 
@@ -142,7 +142,19 @@ $(OUT)/%.dxf: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | ope
 $(OUT)/%.svg: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
 	@$(USE_PARAMS); scripts/render.sh $(OPENSCAD) $< $@ "$$@" -D profile_2d=true
 
-# The SCAD library's reference (openscad-docsgen, pictures under xvfb-run) in build/docs/scad/.
+# The assembly guide's pictures (docs/printing.md): one per step, the drive motor down, rendered
+# from assembly.scad's `step` (generator/guide.py); the demo's into docs/img/, another set's into
+# $(OUT)/guide/. GUIDE_STEPS=3,10 renders only those, GUIDE_SIZE=WxH another size.
+GUIDE_DIR   ?= $(if $(filter examples/demo.toml,$(CONFIG)),docs/img,$(OUT)/guide)
+GUIDE_STEPS ?=
+GUIDE_SIZE  ?= 640x480
+guide: $(OUT)/assembly.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) | openscad
+	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
+	$(PY) -m generator.guide $< $(GUIDE_DIR) --size $(GUIDE_SIZE) $(if $(GUIDE_STEPS),--steps $(GUIDE_STEPS))
+
+# The SCAD library's reference (openscad-docsgen, pictures under xvfb-run) in build/docs/scad/,
+# and the assembly guide's pictures.
+docs: guide
 docs: $(VENV)/.installed
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" scripts/make_docs.sh

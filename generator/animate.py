@@ -1,11 +1,19 @@
-"""Pictures of the assembly: an animated GIF of a wave generator revolution and an exploded view.
+"""Pictures of the assembly: an animated GIF of the drive turning and an exploded view.
 
 OpenSCAD renders the frames of the generated ``assembly.scad`` (``-D animate=true
 -D $t=...``, one fixed camera, so the frames line up), under ``xvfb-run`` when there is no
 display; Pillow assembles the GIF. The teeth are placed in OpenSCAD by lookup from the
-emitted placement table, so every frame is exact and the motion is smooth.
+emitted placement table, so every frame is exact.
 
-    python -m generator.animate gif out/demo/assembly.scad out/demo/assembly.gif [--frames 36]
+The GIF shows the drive as it stands on the table (``motor_down``), cut open, with the red
+arrow on the output hub. The output turns 1/ratio of the input, so one input turn would move
+it by a few degrees only: the GIF spans ``turns`` input turns (default: enough for the output
+to turn once, ratio turns for a whole ratio) in ``frames`` frames chosen so that each frame
+is a whole number of input turns and a little more apart (a stroboscope): the wave generator
+seems to turn slowly forward, the output visibly backward, and each frame is labelled with
+the true turns of both (:func:`strobe_frames`).
+
+    python -m generator.animate gif out/demo/assembly.scad out/demo/assembly.gif [--frames N] [--turns T]
     python -m generator.animate exploded out/demo/assembly.scad out/demo/exploded.png [--explode 45]
 
 Frames are rendered in parallel (one OpenSCAD per CPU), written to a temporary folder and
@@ -17,6 +25,7 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -27,9 +36,9 @@ from pathlib import Path
 
 from .fileio import write_atomic
 
-#: A three-quarter view from above, looking at the open end with the wave generator:
+#: The drive standing motor down, cut open, seen from above the front (the demo framed):
 #: OpenSCAD's --camera=translate_x,y,z,rot_x,y,z,distance (a gimbal camera).
-DEFAULT_CAMERA = "0,0,30,55,0,25,330"
+DEFAULT_CAMERA = "0,0,76,66,0,32,500"
 DEFAULT_SIZE = (640, 480)
 COLORSCHEME = "Tomorrow"
 
@@ -74,10 +83,58 @@ def render_png(scad: str | Path, png: str | Path, defines: dict | None = None, s
     return png
 
 
+def ratio_of(scad: str | Path) -> float:
+    """The reduction ratio a generated assembly.scad turns with: hd_ratio in the data file it includes."""
+    scad = Path(scad)
+    inc = re.search(r"^include <([^>]+)>", scad.read_text(), re.M)
+    data = (scad.parent / inc.group(1)) if inc else None
+    m = re.search(r"^hd_ratio = ([-+0-9.e]+);", data.read_text(), re.M) if data and data.is_file() else None
+    if not m:
+        raise RenderError(f"{scad}: no hd_ratio in the data file it includes (not an hdgear assembly.scad?)")
+    return float(m.group(1))
+
+
+def output_turns_for(ratio: float) -> tuple[int, float]:
+    """Input turns T (a whole number) after which the output, T / ratio turns, has turned a whole
+    number of times too (at most 8), so that the GIF loops without a jump; else round(ratio)."""
+    for k in range(1, 9):
+        t = ratio * k
+        if abs(t - round(t)) < 1e-9 and round(t) >= 1:
+            return int(round(t)), float(k)
+    t = max(1, int(round(ratio)))
+    return t, t / ratio
+
+
+def strobe_frames(turns: int, lo: int = 20, hi: int = 72) -> int:
+    """Frames for `turns` input turns that show the motion: N frames are T / N turns apart, which
+    looks like (T mod N) / N of a turn forward per frame; the first N from `lo` to `hi` with
+    T mod N at least 2 (the wave generator seems to turn at least twice) and at most N / 6 (at
+    most 60 deg per frame), else `lo`."""
+    for n in range(lo, hi + 1):
+        m = turns % n
+        if 2 <= m <= n / 6:
+            return n
+    return lo
+
+
+def _label(png: Path, text: str) -> None:
+    """Write `text` into the picture's top-left corner (Pillow's own font)."""
+    from PIL import Image, ImageDraw, ImageFont
+    im = Image.open(png).convert("RGB")
+    draw = ImageDraw.Draw(im)
+    try:
+        font = ImageFont.load_default(size=max(10, im.size[1] // 28))
+    except TypeError:   # Pillow before 10.1: the fixed bitmap font
+        font = ImageFont.load_default()
+    draw.text((8, 6), text, fill=(40, 40, 40), font=font)
+    im.save(png)
+
+
 def render_frames(scad: str | Path, out_dir: str | Path, frames: int = 36, size=DEFAULT_SIZE,
                   camera: str = DEFAULT_CAMERA, openscad: str | None = None, jobs: int | None = None,
-                  defines: dict | None = None) -> list[Path]:
-    """Render `frames` equally spaced animation steps ($t = i / frames) of assembly.scad to PNGs."""
+                  defines: dict | None = None, turns: int = 1, ratio: float | None = None) -> list[Path]:
+    """Render `frames` equally spaced animation steps ($t = i / frames) of assembly.scad to PNGs,
+    over `turns` wave generator turns; with `ratio`, each frame labelled with both turns."""
     if frames < 1:
         raise ValueError("frames must be >= 1")
     out_dir = Path(out_dir)
@@ -88,9 +145,13 @@ def render_frames(scad: str | Path, out_dir: str | Path, frames: int = 36, size=
     lock = threading.Lock()
 
     def one(i):
-        # the gears turning, without the kit's housing and motor around them (they would hide the teeth)
-        d = {"animate": "true", "$t": repr(i / frames), "show_kit": "false", **(defines or {})}
+        # the drive as on the table, cut open to show the teeth; the output hub whole, with its arrow
+        d = {"animate": "true", "$t": repr(i / frames), "animate_turns": turns, "motor_down": "true",
+             "cutaway": "true", **(defines or {})}
         p = render_png(scad, paths[i], d, size, camera, openscad)
+        if ratio:
+            t = turns * i / frames
+            _label(p, f"input {t:.2f} turns, output {t / ratio:.3f} turn")
         with lock:   # progress on stderr: a GIF takes a while
             done[0] += 1
             print(f"\rhdgear: frame {done[0]} of {frames}", end="\n" if done[0] == frames else "",
@@ -113,12 +174,16 @@ def assemble_gif(frames: list[Path], gif: str | Path, fps: float = 12.0, colors:
     return write_atomic(gif, buf.getvalue())
 
 
-def make_gif(scad: str | Path, gif: str | Path, frames: int = 36, fps: float = 12.0, size=DEFAULT_SIZE,
+def make_gif(scad: str | Path, gif: str | Path, frames: int | None = None, fps: float = 12.0, size=DEFAULT_SIZE,
              camera: str = DEFAULT_CAMERA, openscad: str | None = None, jobs: int | None = None,
-             colors: int = 128) -> Path:
-    """Render a full wave generator revolution of assembly.scad and write it as an animated GIF."""
+             colors: int = 128, turns: int | None = None) -> Path:
+    """Render the drive turning (`turns` input turns, default :func:`output_turns_for` the ratio, in
+    `frames` frames, default :func:`strobe_frames`) and write it as an animated GIF."""
+    ratio = ratio_of(scad)
+    turns = turns or output_turns_for(ratio)[0]
+    frames = frames or strobe_frames(turns)
     with tempfile.TemporaryDirectory(prefix="hdgear-frames-") as tmp:
-        paths = render_frames(scad, tmp, frames, size, camera, openscad, jobs)
+        paths = render_frames(scad, tmp, frames, size, camera, openscad, jobs, turns=turns, ratio=ratio)
         return assemble_gif(paths, gif, fps, colors)
 
 
@@ -163,10 +228,13 @@ def _number(kind, lo, hi):
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m generator.animate", description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="what", required=True)
-    g = sub.add_parser("gif", help="animated GIF of one wave generator revolution")
+    g = sub.add_parser("gif", help="animated GIF of the drive turning, the output visibly")
     g.add_argument("scad", help="a generated assembly.scad")
     g.add_argument("out", help="the .gif to write")
-    g.add_argument("--frames", type=_number(int, 1, 3600), default=36)
+    g.add_argument("--frames", type=_number(int, 1, 3600), default=None,
+                   help="frames (default: a stroboscope's count for --turns, 20 to 72)")
+    g.add_argument("--turns", type=_number(int, 1, 10000), default=None,
+                   help="wave generator turns over the GIF (default: the output turns once; the ratio)")
     g.add_argument("--fps", type=_number(float, 0.1, 100), default=12.0)
     g.add_argument("--size", type=_size, default=DEFAULT_SIZE, metavar="WxH")
     g.add_argument("--camera", default=DEFAULT_CAMERA, help=f"OpenSCAD --camera (default {DEFAULT_CAMERA})")
@@ -186,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         if a.what == "gif":
-            print(make_gif(a.scad, a.out, a.frames, a.fps, a.size, a.camera, a.openscad, a.jobs, a.colors))
+            print(make_gif(a.scad, a.out, a.frames, a.fps, a.size, a.camera, a.openscad, a.jobs, a.colors, a.turns))
         else:
             print(exploded_view(a.scad, a.out, a.explode, a.size, a.openscad, a.camera))
     except (RenderError, OSError, subprocess.TimeoutExpired) as err:

@@ -56,7 +56,7 @@ assert all(p in PARTS for s in STEPS for p in s.fitted + s.lit)
 
 #: One camera for every step, from above the front, the drive standing motor down: OpenSCAD's
 #: --camera=translate_x,y,z,rot_x,y,z,distance, framed for the demo (140 mm tall, 132 mm across).
-CAMERA = "0,0,62,72,0,32,540"
+CAMERA = "0,0,72,72,0,32,540"
 SIZE = (640, 480)
 
 

@@ -510,9 +510,19 @@ def test_animated_gif_and_exploded_view(kits, tmp_path):
 
     from generator.animate import exploded_view, make_gif
     scad = kits["four-roller"]["dir"] / "assembly.scad"
-    gif = make_gif(scad, tmp_path / "a.gif", frames=3, size=(160, 120), jobs=2)
+    gif = make_gif(scad, tmp_path / "a.gif", frames=3, size=(240, 180), jobs=2)
     im = Image.open(gif)
-    assert im.format == "GIF" and im.n_frames == 3 and im.size == (160, 120)
+    assert im.format == "GIF" and im.n_frames == 3 and im.size == (240, 180)
+    # the output's red arrow turns visibly: 50 input turns over the GIF, a third of an output
+    # turn (120 deg) from frame to frame; its centre moves by pixels, not by nothing
+    from test_guide import red_mask
+    centres = []
+    for i in range(3):
+        im.seek(i)
+        red = np.argwhere(red_mask(np.asarray(im.convert("RGB"))))
+        assert len(red) >= 5, i
+        centres.append(red.mean(axis=0))
+    assert np.linalg.norm(centres[1] - centres[0]) > 2 and np.linalg.norm(centres[2] - centres[1]) > 2, centres
     png = exploded_view(scad, tmp_path / "x.png", size=(200, 260))
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     del PIL
