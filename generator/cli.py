@@ -180,6 +180,30 @@ def cmd_bom(args) -> int:
     return 0
 
 
+def cmd_placements(args) -> int:
+    gs = _load(args)
+    from .model import build_model
+    from .placements import placements
+    model = build_model(gs)
+    rows = placements(model, args.phase)
+    if args.format == "json":
+        print(_json(rows))
+        return 0
+    print(f"# {gs.name}: where each part sits at wave generator angle {args.phase:g} deg (output at "
+          f"{-args.phase / model.ratio:.4f} deg); files relative to the output folder, z = the gear axis")
+    table = []
+    for r in rows:
+        m = r["matrix"]
+        table.append({"name": r["name"], "kind": r["kind"], "file": r["file"],
+                      "flip": "yes" if m[2][2] < 0 else "no", "z": m[2][3],
+                      "turn": math.degrees(math.atan2(m[1][0], m[0][0])),   # also turned over: flip about x first
+                      "x": m[0][3], "y": m[1][3], "on_axis": "yes" if r["on_axis"] else "no"})
+    print(_table(table, [("name", "part", ""), ("kind", "kind", ""), ("file", "file", ""), ("flip", "turned over", ""),
+                         ("turn", "turn (deg)", ".4f"), ("x", "x (mm)", ".3f"), ("y", "y (mm)", ".3f"),
+                         ("z", "z (mm)", ".3f"), ("on_axis", "on axis", "")]))
+    return 0
+
+
 def cmd_backlash(args) -> int:
     gs = _load(args)
     from .analysis.meshing import mesh_state
@@ -412,6 +436,13 @@ def build_parser() -> argparse.ArgumentParser:
     _common(p)
     p.add_argument("--format", **_format("table", "csv", "json", "markdown"))
     p.set_defaults(func=cmd_bom)
+
+    p = sub.add_parser("placements", help="where every printed and bought part sits in the assembled drive "
+                       "(file and 4x4 matrix)")
+    _common(p)
+    p.add_argument("--phase", type=_phase, default=0.0, metavar="DEG", help="wave generator angle (deg)")
+    p.add_argument("--format", **_format("table", "json"))
+    p.set_defaults(func=cmd_placements)
 
     p = sub.add_parser("backlash", help="backlash of every flexspline tooth at one wave generator angle")
     _common(p)

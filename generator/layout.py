@@ -14,3 +14,13 @@ ASSEMBLED_PARTS = ("flexspline_assembled", "assembly")
 def part_file(part: str, ext: str = "stl") -> str:
     """The output-folder-relative path of part ``part``'s ``.ext`` file (e.g. ``housing.stl``)."""
     return f"{part}.{ext}"
+
+
+#: Folder of the bought parts' simple models (bearings, the motor) that ``hdgear scad`` writes
+#: for ``hdgear placements``: for looking at and for checks, never for a slicer.
+HARDWARE_DIR = "hardware"
+
+
+def hardware_file(name: str, ext: str = "stl") -> str:
+    """The output-folder-relative path of bought part ``name``'s model (e.g. ``hardware/bearing_608.stl``)."""
+    return f"{HARDWARE_DIR}/{name}.{ext}"

@@ -33,7 +33,9 @@ ROOT = Path(__file__).resolve().parents[1]
 DEMO = str(ROOT / "examples" / "demo.toml")
 PAPER = str(ROOT / "examples" / "paper.toml")
 EXPECTED = {*(f"{p}.scad" for p in PARTS + KIT_PARTS), "assembly.scad", "gear_set_points.scad",
-            *(f"lib/{f}" for f in LIBRARY_FILES)}
+            *(f"lib/{f}" for f in LIBRARY_FILES),
+            # the bought parts' models for `hdgear placements`: the output bearing, the rollers, the motor
+            *(f"hardware/{f}.stl" for f in ("bearing_6806", "bearing_608", "nema17", "nema17_shaft"))}
 #: A change that rewrites most files (the data, every part that shows the width, ...).
 CHANGE = ["flexspline.width=12"]
 

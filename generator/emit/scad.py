@@ -112,6 +112,8 @@ def emit(model: GearModel, out_dir: str | Path, force: bool = False, notify=None
     files = render_files(model)  # any error here happens before the folder is touched
     for lib in LIBRARY_FILES:  # beside the parts, in lib/: the folder renders anywhere
         files[f"lib/{lib}"] = (LIBRARY / lib).read_bytes()
+    from ..placements import hardware_files   # the bought parts' models for `hdgear placements`
+    files.update(hardware_files(model))
     command = model.meta.get("command", "") if isinstance(model.meta, dict) else ""
     with OutputFolder(out_dir, owner="scad", command=command, force=force) as folder:
         for name, text in files.items():
