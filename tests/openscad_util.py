@@ -58,3 +58,25 @@ def render(scad: Path, out: Path, *defines: str, timeout: float = 180) -> tuple[
     bad = problems(text)
     assert not bad, bad
     return text, dt
+
+
+#: Renders of this test run by what went in: (the .scad file's bytes, its data file's, the defines, the format).
+_RENDERED: dict = {}
+
+
+def render_cached(scad: Path, out: Path, *defines: str, timeout: float = 180) -> tuple[str, float]:
+    """:func:`render`, but a file whose text, data file (gear_set_points.scad beside it) and defines
+    were rendered before in this test run is copied from that render instead (the library files
+    are this checkout's, the same for every render). Returns what that render returned."""
+    import hashlib
+    data = Path(scad).parent / "gear_set_points.scad"
+    h = hashlib.sha256(Path(scad).read_bytes())
+    h.update(data.read_bytes() if data.is_file() else b"")
+    h.update(repr((defines, Path(out).suffix)).encode())
+    key = h.hexdigest()
+    if key in _RENDERED and Path(_RENDERED[key][0]).is_file():
+        shutil.copyfile(_RENDERED[key][0], out)
+        return _RENDERED[key][1]
+    result = render(scad, out, *defines, timeout=timeout)
+    _RENDERED[key] = (str(out), result)
+    return result

@@ -1,0 +1,336 @@
+"""`hdgear placements` on the rendered meshes: the assembled kit, for all five wave generators.
+
+For each wave generator type the demo's parts are rendered by OpenSCAD (the files `placements`
+names, once each) and the bought parts' models are the ones `hdgear scad` wrote under
+hardware/. Each file is moved by its placement matrix, at wave generator angles 0, 30 and 90
+deg, and checked with manifold3d (tests/mesh_util.py):
+
+* **no two parts overlap** beyond a designed press fit: :func:`designed_fits` lists every fit
+  with the overlap its dimensions give (none for the demo: its printing.bearing_fit is a
+  clearance); every other pair overlaps by less than FACETS (the meshes' polygons);
+* **no part floats**: each part lies within TOUCH of another (manifold3d's ``min_gap``: the
+  shortest distance between the two placed surfaces, 0 where they touch or overlap), and
+  these contacts join every part into one assembly;
+* every ``on_axis`` part's own file has its axis on z through the origin (its bounding box is
+  centred there, and its outermost vertices lie all round one circle centred there), and its
+  matrix keeps that axis on the gear axis.
+
+The flexspline is the one part a rigid placement cannot show assembled: its entry places the
+printed, undeformed cup (generator/placements.py says why). Its assembled state here is
+assembly.scad's deformed loft at the same angle (the project's model of the cup on the wave
+generator), joined with the placed cup's undeformed hub; the placed cup itself is checked for
+its axis and for its bolt holes lining up with the output hub's at every angle.
+
+The dual-disk: the demo builds it with `--set wave_generator.type=dual-disk` and the 21 mm tooth
+ring its two 6814 bearings ask for (DUAL_DISK_WIDTH), until the model picks widths itself (issue
+8, another branch); then that override goes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from generator.bom import bom
+from generator.config import load_config
+from generator.emit.scad import emit
+from generator.kit import CS_FIT
+from generator.model import build_model
+from generator.placements import SAGITTA, SHAFT_LENGTH, placements
+from cli_util import run_cli
+from conftest import EXAMPLES
+from mesh_util import contact_groups, cylinder, pair_report, solid
+from openscad_util import OPENSCAD, render_cached
+
+DEMO = EXAMPLES / "demo.toml"
+#: The least change that builds the dual-disk from the demo today (see the module docstring).
+DUAL_DISK_WIDTH = ["flexspline.width=21"]
+TYPES = {"four-roller": [], "two-roller": [], "dual-disk": DUAL_DISK_WIDTH, "cosine-cam": [], "elliptical": []}
+PHASES = (0.0, 30.0, 90.0)
+#: Overlap two placed meshes may have without a designed fit [mm^3]: where two surfaces meet, the
+#: polygons of their circles (OpenSCAD's $fa/$fs, the hardware models' SAGITTA) and float32 STL
+#: coordinates cross by micrometres over a contact's area (measured: at most ~1e-3 mm^3).
+FACETS = 5e-3
+
+
+def _touch(gs) -> float:
+    """Largest distance at which a part still counts as resting on another [mm]: the widest
+    radial clearance of the fits that locate a part (half the bearing fit, half the shaft
+    clearance, the circular spline's CS_FIT), plus 0.01 mm for the polygons."""
+    return max(0.5 * abs(gs["printing.bearing_fit"]), 0.5 * gs["printing.shaft_clearance"], CS_FIT) + 0.01
+
+
+def designed_fits(model) -> dict[tuple[str, str], tuple[float, float]]:
+    """The designed fits of the kit: {(part, part): (overlap [mm^3], allowed deviation [mm^3])}.
+
+    Press fits, from the dimensions: a bearing on a printed peg or journal of diameter a (bore d)
+    overlaps it by pi / 4 (a^2 - d^2) B over its width B where a > d, a bearing in a printed
+    seat of diameter s (outside D) by pi / 4 (D^2 - s^2) B where s < D; a clearance fit (a <= d,
+    s >= D, as the demo's printing.bearing_fit = 0.05 mm makes them) gives 0. Allowed: FACETS,
+    or 2 % of a press fit's volume (the polygons of both circles).
+
+    The dual-disk's disks touch the deformed wall over the whole wrap, |theta| <= C at 0 and 180
+    deg (tests/test_demo.py: the disk circle is within 0.2 um of the theory's wall there), not
+    along a line like the rollers: designed 0, allowed the contact area 2 C r_in B times the
+    inner wall polygon's sagitta r_in (1 - cos(pi / N)) (N points, gear_set_points.scad's
+    hd_inner_wall) plus those 0.2 um.
+    """
+    hk, wp = model.housing, model.wave_parts
+
+    def press(inner, outer, width):
+        v = max(0.0, math.pi / 4 * (inner ** 2 - outer ** 2)) * width
+        return v, max(FACETS, 0.02 * v)
+    b = hk.bearing
+    fits = {("housing", "output_bearing"): press(b.outside, hk.seat, b.width),
+            ("output_hub", "output_bearing"): press(hk.journal, b.bore, b.width)}
+    if wp.kind != "cam":
+        bore = wp.bearing.bore if wp.bearing else wp.axle
+        for i in range(len(wp.centers)):
+            fits[("wave_generator", f"wave_generator_bearing_{i + 1}")] = press(wp.axle, bore, wp.width)
+    if wp.kind == "disks":
+        r, n = model.round_inner_radius, len(model.inner)
+        wrap = math.radians(model.gear_set["wave_generator.wrap_angle"])
+        area = 2 * wrap * r * wp.width
+        for i in range(len(wp.centers)):
+            fits[("flexspline", f"wave_generator_bearing_{i + 1}")] = (0.0, area * (r * (1 - math.cos(math.pi / n)) + 2e-4))
+    if hk.input_bearing is not None:
+        ib = hk.input_bearing
+        fits[("motor_mount", "input_bearing")] = press(ib.outside, hk.pilot, ib.width)
+    return fits
+
+
+def _only_flexspline(model) -> list[str]:
+    hide = ["circular_spline", "wave_generator", "output_flange", "spacer", "kit"]
+    if model.wave_parts.kind != "cam":
+        hide.append("bearings")
+    return [f"show_{q}=false" for q in hide]
+
+
+@pytest.fixture(scope="module", params=list(TYPES))
+def drive(request, tmp_path_factory):
+    """One wave generator type: its model, placements at PHASES, the files as solids, the lofts."""
+    if OPENSCAD is None:
+        pytest.skip("openscad is not on PATH")
+    trimesh = pytest.importorskip("trimesh")
+    kind = request.param
+    model = build_model(load_config(DEMO, [f"wave_generator.type={kind}", *TYPES[kind]]))
+    d = tmp_path_factory.mktemp(kind)
+    emit(model, d)
+    places = {ph: placements(model, ph) for ph in PHASES}
+    printed = sorted({p["file"] for p in places[0.0] if p["kind"] == "print"})
+    jobs = [(d / f.replace(".stl", ".scad"), d / f, ()) for f in printed]
+    jobs += [(d / "assembly.scad", d / f"loft_{ph:g}.stl", (f"wave_generator_angle={ph}", *_only_flexspline(model)))
+             for ph in PHASES]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        list(pool.map(lambda j: render_cached(j[0], j[1], *j[2]), jobs))
+    meshes = {f: trimesh.load(d / f) for f in {p["file"] for p in places[0.0]}}
+    return {"kind": kind, "model": model, "dir": d, "places": places, "mesh": meshes,
+            "solid": {f: solid(m) for f, m in meshes.items()},
+            "loft": {ph: solid(trimesh.load(d / f"loft_{ph:g}.stl")) for ph in PHASES}, "cache": {}, "report": {}}
+
+
+def assembled(drive, phase: float) -> tuple[dict, dict]:
+    """Every placed part at `phase` as manifold3d solids, and each part's (file, 4 x 4 matrix).
+
+    The flexspline in its deformed state is three pieces: the loft at that angle above the
+    diaphragm (the deformed wall and tooth ring), and the placed printed cup's diaphragm and hub
+    (undeformed: the loft has neither the hub nor its holes)."""
+    model = drive["model"]
+    sol, pose = {}, {}
+    for p in drive["places"][phase]:
+        m = np.array(p["matrix"])
+        sol[p["name"]] = drive["solid"][p["file"]].transform(m[:3])
+        pose[p["name"]] = (p["file"], m)
+    d = model.cup.diaphragm
+    cup = sol["flexspline"]
+    hub = cup ^ cylinder(model.cup.hub_thickness + 1.0, 0.5 * model.cup.hub_diameter + 1.0, 360).translate((0, 0, d))
+    sol["flexspline"] = [drive["loft"][phase].trim_by_plane((0, 0, 1), d), cup.trim_by_plane((0, 0, -1), -d), hub]
+    pose["flexspline"] = (("deformed", phase), np.eye(4))
+    return sol, pose
+
+
+def report(drive, phase: float) -> tuple[dict, dict]:
+    """The parts at `phase` and :func:`mesh_util.pair_report` of them (pairs computed once per
+    relative pose over the angles), within 4 TOUCH."""
+    if phase not in drive["report"]:
+        sol, pose = assembled(drive, phase)
+
+        def key(a, b):
+            (fa, ma), (fb, mb) = pose[a], pose[b]
+            return fa, fb, tuple(np.round(np.linalg.inv(ma) @ mb, 9).ravel())
+        rep = pair_report(sol, 4 * _touch(drive["model"].gear_set), drive["cache"], key)
+        drive["report"][phase] = (sol, rep)
+    return drive["report"][phase]
+
+
+@pytest.mark.parametrize("phase", PHASES)
+def test_no_overlap_beyond_the_designed_fits(drive, phase):
+    sol, rep = report(drive, phase)
+    fits = designed_fits(drive["model"])
+    found = {pair: v for pair, (v, _) in rep.items()}
+    worst = max(((v, pair) for pair, v in found.items() if pair not in fits and pair[::-1] not in fits),
+                default=(0.0, None))
+    print(f"\n{drive['kind']} at {phase:g} deg: {len(sol)} parts, {len(found)} pairs close enough to check; "
+          f"largest overlap without a designed fit {worst[0]:.2e} mm^3 {worst[1]}")
+    for pair, (want, tol) in fits.items():
+        got = found.get(pair, found.get(pair[::-1], 0.0))
+        print(f"  designed {pair[0]} / {pair[1]}: {got:.3e} mm^3 (designed {want:.3e}, allowed +-{tol:.1e})")
+        assert abs(got - want) <= tol, (pair, got, want, tol)
+    for pair, v in found.items():
+        if pair not in fits and pair[::-1] not in fits:
+            assert v < FACETS, (drive["kind"], phase, pair, v)
+
+
+@pytest.mark.parametrize("phase", PHASES)
+def test_no_part_floats(drive, phase):
+    """Each part rests on another, and the contacts join all of them into one drive."""
+    sol, rep = report(drive, phase)
+    tol = _touch(drive["model"].gear_set)
+    groups, nearest = contact_groups(list(sol), rep, tol)
+    print(f"\n{drive['kind']} at {phase:g} deg: nearest neighbour of each part (touching within {tol:g} mm)")
+    for name, (other, gap) in sorted(nearest.items(), key=lambda kv: -kv[1][1]):
+        print(f"  {name:26s} {str(other):26s} {gap:.4f} mm")
+        assert gap <= tol, (drive["kind"], phase, name, other, gap)
+    assert len(groups) == 1, groups
+
+
+def _outermost(vertices, band=0.05):
+    """The vertices within `band` of the largest radius from the z axis."""
+    r = np.hypot(vertices[:, 0], vertices[:, 1])
+    return vertices[r > r.max() - band]
+
+
+def _circle(points):
+    """Least-squares circle through 2D points (Kasa fit): centre and radius."""
+    x, y = points[:, 0], points[:, 1]
+    A = np.stack([2 * x, 2 * y, np.ones_like(x)], 1)
+    (cx, cy, c), *_ = np.linalg.lstsq(A, x * x + y * y, rcond=None)
+    return np.array([cx, cy]), math.sqrt(c + cx * cx + cy * cy)
+
+
+def test_on_axis_parts_are_on_the_gear_axis(drive):
+    """The file: bounding box centred on z, outermost vertices all round a circle about z. The
+    matrix: z stays z (turned over or not) and the axis moves only along itself, at every angle;
+    the placed mesh's box stays centred on the gear axis."""
+    checked = 0
+    for phase in PHASES:
+        for p in drive["places"][phase]:
+            if not p["on_axis"]:
+                continue
+            v = np.asarray(drive["mesh"][p["file"]].vertices)
+            lo, hi = v.min(0), v.max(0)
+            assert np.abs(0.5 * (lo + hi)[:2]).max() < 1e-3, (p["name"], lo, hi)
+            rim = _outermost(v)
+            sectors = np.unique(np.floor(np.degrees(np.arctan2(rim[:, 1], rim[:, 0])) % 360 / 10))
+            centre, radius = _circle(rim[:, :2])
+            assert len(sectors) == 36 and np.hypot(*centre) < 1e-3, (p["name"], len(sectors), centre)
+            assert radius == pytest.approx(0.5 * (hi - lo)[0], abs=0.01)
+            m = np.array(p["matrix"])
+            assert np.allclose(m[:3, 2], [0, 0, m[2, 2]]) and abs(abs(m[2, 2]) - 1) < 1e-12, p["name"]
+            assert np.allclose(m[:2, 3], 0, atol=1e-12) and np.allclose(m[2, :2], 0, atol=1e-12), p["name"]
+            w = v @ m[:3, :3].T + m[:3, 3]
+            assert np.abs(0.5 * (w.min(0) + w.max(0))[:2]).max() < 2e-3, (p["name"], phase)
+            checked += 1
+    names = {p["name"] for p in drive["places"][0.0] if p["on_axis"]}
+    assert {"flexspline", "circular_spline", "housing", "motor_mount", "output_hub", "output_bearing"} <= names
+    print(f"\n{drive['kind']}: {len(names)} parts on the axis, checked at {len(PHASES)} angles ({checked} placements)")
+
+
+def _hole_angles(man, z, radius):
+    """Angles [deg] of the holes centred `radius` from the axis in the slice of `man` at height z."""
+    from mesh_util import polygons
+    sec = polygons(man.slice(z))
+    out = []
+    for poly in getattr(sec, "geoms", [sec]):
+        for ring in poly.interiors:
+            c = np.asarray(ring.centroid.coords)[0]
+            if abs(np.hypot(*c) - radius) < 0.5:
+                out.append(math.degrees(math.atan2(c[1], c[0])) % 360)
+    return np.sort(out)
+
+
+def _same_angles(a, b, tol=0.01) -> bool:
+    """Two sets of angles [deg] are the same, each within `tol` of one of the other (modulo 360)."""
+    d = np.abs((np.asarray(a)[:, None] - np.asarray(b)[None, :] + 180) % 360 - 180)
+    return len(a) == len(b) and d.min(1).max() < tol and d.min(0).max() < tol
+
+
+@pytest.mark.parametrize("phase", PHASES)
+def test_flexspline_bolts_line_up_with_the_output_hub(drive, phase):
+    """The cup and the output hub turn together: at every angle the cup's hub bolt holes stand over
+    the output hub's (both found on the placed meshes), and the cup's bottom rests on the hub."""
+    model = drive["model"]
+    by = {p["name"]: p for p in drive["places"][phase]}
+    cup = solid(drive["mesh"][by["flexspline"]["file"]], np.array(by["flexspline"]["matrix"]))
+    hub = solid(drive["mesh"][by["output_hub"]["file"]], np.array(by["output_hub"]["matrix"]))
+    n, _, circle = model.cup.bolts
+    a = _hole_angles(cup, 0.5 * model.cup.diaphragm, 0.5 * circle)
+    b = _hole_angles(hub, -1.0, 0.5 * circle)
+    assert len(a) == len(b) == n, (a, b)
+    assert _same_angles(a, b), (a, b)
+    # and they turned with the output: the cup's own holes (its file) turned by -phase / ratio
+    own = _hole_angles(solid(drive["mesh"][by["flexspline"]["file"]]), 0.5 * model.cup.diaphragm, 0.5 * circle)
+    assert _same_angles(a, own - phase / model.ratio), (a, own, phase)
+    assert cup.min_gap(hub, 1.0) < 1e-3
+
+
+def test_placements_name_the_files_and_the_bill_of_materials(drive, capsys):
+    """Every placed file is written (hardware) or rendered (print) in the output folder, every
+    item is one of the BOM's; the BOM's bought parts not placed are the screws, nuts, inserts
+    and grease (generator/placements.py says why); the CLI prints the same JSON."""
+    model, d = drive["model"], drive["dir"]
+    rows = bom(model, d)
+    items = {r["item"]: r for r in rows}
+    for p in drive["places"][0.0]:
+        assert (d / p["file"]).is_file(), p["file"]
+        assert p["item"] in items and items[p["item"]]["kind"] == p["kind"], p["item"]
+        if p["kind"] == "print":
+            assert items[p["item"]]["file"] == p["file"]
+    placed = {p["item"] for p in drive["places"][0.0]}
+    count = {}
+    for p in drive["places"][0.0]:
+        count[p["item"]] = count.get(p["item"], 0) + 1
+    for r in rows:
+        if r["item"] in placed:
+            qty = 1 if r["item"].startswith("stepper motor") else r["qty"]
+            assert count[r["item"]] == qty * (2 if r["item"].startswith("stepper motor") else 1), r["item"]
+        elif r["kind"] == "buy":
+            assert r["item"].startswith(("socket head cap screw", "hex nut", "heat-set insert", "grease", "hex key")), r
+        else:
+            assert r["item"].startswith("fit coupon"), r       # test prints, not part of the drive
+    if drive["kind"] == "four-roller":
+        code, out, err = run_cli(capsys, "placements", str(DEMO), "--phase", "30", "--format", "json")
+        assert code == 0 and not err
+        assert json.loads(out) == json.loads(json.dumps(drive["places"][30.0]))
+
+
+def test_hardware_models_have_the_real_sizes(drive):
+    """Each bought part's model, measured on its mesh: a bearing's outside, bore and width, the
+    motor's body, pilot boss and D-shaft (the kit's NEMA 17 numbers), within SAGITTA."""
+    from generator.bearings import BEARINGS
+    from generator.kit import NEMA17
+    gs = drive["model"].gear_set
+    for f, mesh in drive["mesh"].items():
+        if not f.startswith("hardware/"):
+            continue
+        v = np.asarray(mesh.vertices)
+        r = np.hypot(v[:, 0], v[:, 1])
+        assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0, f
+        name = f.split("/")[1].removesuffix(".stl")
+        if name.startswith("bearing_"):
+            b = BEARINGS[name.removeprefix("bearing_")]
+            assert r.max() == pytest.approx(0.5 * b.outside, abs=1e-4) and np.ptp(v[:, 2]) == pytest.approx(b.width)
+            assert 0.5 * b.bore <= r.min() + 1e-4 <= 0.5 * b.bore + SAGITTA + 2e-4
+            assert mesh.volume == pytest.approx(math.pi / 4 * (b.outside ** 2 - b.bore ** 2) * b.width, rel=2e-3)
+        elif name == "nema17":
+            assert np.ptp(v[:, 0]) == pytest.approx(NEMA17["body"]) and v[:, 2].min() == -NEMA17["pilot_height"]
+            boss = v[v[:, 2] < -1e-6]
+            assert np.hypot(boss[:, 0], boss[:, 1]).max() == pytest.approx(0.5 * NEMA17["pilot"], abs=1e-4)
+        elif name == "nema17_shaft":
+            size, flat = gs["wave_generator.shaft_size"], gs["wave_generator.shaft_flat"]
+            assert r.max() == pytest.approx(0.5 * size, abs=1e-4) and v[:, 0].max() == pytest.approx(0.5 * size - flat)
+            assert v[:, 2].min() == pytest.approx(-SHAFT_LENGTH) and v[:, 2].max() == 0
