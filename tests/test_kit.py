@@ -3,10 +3,9 @@
 * every new part renders watertight, lies flat, fits 220 x 220 x 250 mm, has no wall thinner
   than two nozzle widths (test_demo's wall measure) and slices in PrusaSlicer without a warning
   with profiles/rigid.ini;
-* assembled (generator.kit's placements; the circular spline and the deformed flexspline as
-  model.placements says; the output bearing and the motor as simple solids), no two parts overlap,
-  the parts that carry each other touch, and the output bearing's seat, the circular spline's
-  centring bore and the motor's pilot are on the gear axis;
+* the output bearing's seat, the circular spline's centring bore and the motor's pilot are on
+  the gear axis (the assembled kit, overlaps, contacts and running gaps for every wave generator
+  type, is tests/test_placements.py's, from `hdgear placements`);
 * every screw's length is checked again on the meshes: the stack it clamps, measured from the
   placed parts' faces, and the room its tip has.
 """
@@ -29,15 +28,14 @@ from generator.emit.scad import emit
 from generator.kit import LEDGE, NEMA17, housing_kit
 from generator.model import build_model
 from generator.printinfo import stl_volume
-from mesh_util import cylinder, solid
-from openscad_util import OPENSCAD, render
+from mesh_util import solid
+from openscad_util import OPENSCAD, render, render_cached
 
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "examples" / "demo.toml"
 KIT = ("housing", "motor_mount", "output_hub", "bearing_spacer")
 COUPONS = ("coupon_bearing", "coupon_bore", "coupon_screw", "coupon_teeth")
 PRUSA = shutil.which("prusa-slicer")
-ONLY_FLEX = [f"show_{q}=false" for q in ("circular_spline", "wave_generator", "bearings", "output_flange", "spacer", "kit")]
 
 
 @pytest.fixture(scope="module")
@@ -48,10 +46,9 @@ def kit(tmp_path_factory):
     model = build_model(load_config(DEMO))
     d = tmp_path_factory.mktemp("kit")
     emit(model, d)
-    jobs = [(d / f"{p}.scad", d / f"{p}.stl", ()) for p in KIT + COUPONS + ("circular_spline", "wave_generator", "spacer")]
-    jobs.append((d / "assembly.scad", d / "loft.stl", tuple(ONLY_FLEX)))
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        secs = list(pool.map(lambda j: render(j[0], j[1], *j[2])[1], jobs))
+    jobs = [(d / f"{p}.scad", d / f"{p}.stl", ()) for p in KIT + COUPONS]
+    with ThreadPoolExecutor(max_workers=2) as pool:   # shared with test_placements' four-roller
+        secs = list(pool.map(lambda j: render_cached(j[0], j[1], *j[2])[1], jobs))
     meshes = {Path(j[1]).stem: trimesh.load(j[1]) for j in jobs}
     return {"model": model, "hk": housing_kit(model), "dir": d, "mesh": meshes,
             "seconds": {Path(j[1]).stem: s for j, s in zip(jobs, secs)}}
@@ -78,76 +75,6 @@ def test_kit_parts_are_printable(kit):
         w, where = thinnest_wall(mesh, kit["model"], part)
         print(f"{part:15s} {kit['seconds'][part]:.2f} s, {np.round(hi - lo, 1)} mm, thinnest wall {w:.2f} mm ({where})")
         assert w >= need - 1e-3, (part, w, where)
-
-
-def _turn(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    m = np.eye(4)
-    m[:2, :2] = [[c, -s], [s, c]]
-    return m
-
-
-def _ring(outside, bore, width, z):
-    return (cylinder(width, 0.5 * outside, 720) - cylinder(width + 2, 0.5 * bore, 360).translate((0, 0, -1))) \
-        .translate((0, 0, z))
-
-
-def _motor(hk, gs):
-    """A NEMA 17 as body + pilot boss + 24 mm D-shaft, its face on the motor mount's top face."""
-    import manifold3d as m3
-    face = hk.plate_z + hk.plate
-    body = m3.Manifold.cube((NEMA17["body"], NEMA17["body"], 40.0), True).translate((0, 0, face + 20.0))
-    boss = cylinder(NEMA17["pilot_height"], 0.5 * NEMA17["pilot"], 360).translate((0, 0, face - NEMA17["pilot_height"]))
-    d = gs["wave_generator.shaft_size"]
-    shaft = cylinder(24.0, 0.5 * d, 180) ^ m3.Manifold.cube((d, d, 24.0)).translate(
-        (-0.5 * d, -0.5 * d, 0)).translate((-gs["wave_generator.shaft_flat"], 0, 0))
-    return body + boss + shaft.translate((0, 0, face - 24.0))
-
-
-def test_assembled_kit_does_not_overlap_and_holds_together(kit):
-    model, hk = kit["model"], kit["hk"]
-    gs = model.gear_set
-    P, Q = model.placements, hk.placements
-    m = kit["mesh"]
-    b = hk.bearing
-    sol = {
-        "housing": solid(m["housing"], Q["housing"].matrix()),
-        "motor_mount": solid(m["motor_mount"], Q["motor_mount"].matrix()),
-        "output_hub": solid(m["output_hub"], Q["output_hub"].matrix()),
-        "spacer_top": solid(m["bearing_spacer"], Q["bearing_spacer_top"].matrix()),
-        "spacer_bottom": solid(m["bearing_spacer"], Q["bearing_spacer_bottom"].matrix()),
-        "circular_spline": solid(m["circular_spline"], P["circular_spline"].matrix()),
-        "wave_generator": solid(m["wave_generator"], P["wave_generator"].matrix()),
-        "shaft_spacer": solid(m["spacer"], P["spacer"].matrix()),
-        "flexspline": solid(m["loft"]),
-        "output_bearing": _ring(b.outside, b.bore, b.width, hk.z_bearing),
-        "motor": _motor(hk, gs),
-    }
-    names = list(sol)
-    print()
-    worst = 0.0
-    for i, a in enumerate(names):
-        for c in names[i + 1:]:
-            v = (sol[a] ^ sol[c]).volume()
-            worst = max(worst, v)
-            assert v < 2e-3, (a, c, v)
-    print(f"largest pairwise overlap of {len(names)} parts: {worst:.2e} mm^3")
-    # what carries what touches it (the printed fits' clearances, at most 0.15 mm including facets)
-    touching = [("output_bearing", "housing", 0.05), ("output_bearing", "output_hub", 0.05),
-                ("spacer_top", "output_bearing", 1e-3), ("spacer_bottom", "output_bearing", 1e-3),
-                ("spacer_bottom", "output_hub", 1e-3), ("flexspline", "output_hub", 1e-3),
-                ("circular_spline", "housing", 1e-3), ("motor_mount", "circular_spline", 1e-3),
-                ("motor_mount", "housing", 0.15), ("motor", "motor_mount", 1e-3)]
-    for a, c, tol in touching:
-        g = sol[a].min_gap(sol[c], 2.0)
-        print(f"{a:15s} - {c:15s} gap {g:.4f} mm")
-        assert g <= tol, (a, c, g)
-    # turning parts keep their running gap to the standing ones
-    for a, c in (("flexspline", "housing"), ("output_hub", "housing"), ("wave_generator", "motor_mount"),
-                 ("flexspline", "motor_mount"), ("spacer_top", "housing")):
-        g = sol[a].min_gap(sol[c], 5.0)
-        print(f"{a:15s} - {c:15s} running gap {g:.3f} mm")
-        assert g >= 0.4, (a, c, g)
 
 
 def _circle_centre(points):
@@ -306,38 +233,3 @@ def test_coupons_try_each_allowance_at_three_sizes(kit):
         # OpenSCAD's circles are inscribed polygons: their fitted diameter is a little below the nominal
         assert np.allclose(found, sizes, atol=0.03), (part, found, sizes)
         assert np.all(np.diff(found) > 0.09), found
-
-
-def test_kit_heights_of_the_wave_generators():
-    """Two-roller and four-roller carriers stand alike, and so do the two cams: the rendered check below
-    covers one of each pair (and the dual-disk) to keep the test time down."""
-    z = {k: housing_kit(build_model(load_config(DEMO, [f"wave_generator.type={k}"]))).plate_z
-         for k in ("four-roller", "two-roller", "cosine-cam", "elliptical")}
-    assert z["four-roller"] == z["two-roller"] and z["cosine-cam"] == z["elliptical"]
-
-
-@pytest.mark.parametrize("kind", ["dual-disk", "cosine-cam"])
-def test_kit_fits_every_wave_generator(kind, tmp_path):
-    """The housing and the motor mount follow the wave generator's height (the dual-disk's 21 mm tooth
-    ring, the cams flush with it): no overlap with the wave generator or the circular spline, the
-    circular spline clamped between ledge and skirt, the wave generator clear of the motor mount."""
-    if OPENSCAD is None:
-        pytest.skip("openscad is not on PATH")
-    trimesh = pytest.importorskip("trimesh")
-    more = ["flexspline.width=21"] if kind == "dual-disk" else []
-    model = build_model(load_config(DEMO, [f"wave_generator.type={kind}"] + more))
-    hk = housing_kit(model)
-    emit(model, tmp_path)
-    parts = ("housing", "motor_mount", "wave_generator", "circular_spline")
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        list(pool.map(lambda p: render(tmp_path / f"{p}.scad", tmp_path / f"{p}.stl"), parts))
-    P, Q = model.placements, hk.placements
-    place = {"housing": Q["housing"], "motor_mount": Q["motor_mount"], "wave_generator": P["wave_generator"],
-             "circular_spline": P["circular_spline"]}
-    sol = {p: solid(trimesh.load(tmp_path / f"{p}.stl"), place[p].matrix()) for p in parts}
-    for i, a in enumerate(parts):
-        for c in parts[i + 1:]:
-            assert (sol[a] ^ sol[c]).volume() < 2e-3, (kind, a, c)
-    assert sol["circular_spline"].min_gap(sol["housing"], 1.0) < 1e-3
-    assert sol["circular_spline"].min_gap(sol["motor_mount"], 1.0) < 1e-3
-    assert sol["wave_generator"].min_gap(sol["motor_mount"], 10.0) >= 0.4

@@ -45,6 +45,7 @@ from cli_util import run_cli
 from conftest import EXAMPLES
 from mesh_util import contact_groups, cylinder, pair_report, solid
 from openscad_util import OPENSCAD, render_cached
+from test_kit import _circle_centre
 
 DEMO = EXAMPLES / "demo.toml"
 #: The least change that builds the dual-disk from the demo today (see the module docstring).
@@ -103,11 +104,12 @@ def designed_fits(model) -> dict[tuple[str, str], tuple[float, float]]:
     return fits
 
 
-def _only_flexspline(model) -> list[str]:
+def _only_flexspline(model, phase: float) -> list[str]:
+    """assembly.scad's defines that leave only the deformed flexspline, at wave generator angle `phase`."""
     hide = ["circular_spline", "wave_generator", "output_flange", "spacer", "kit"]
     if model.wave_parts.kind != "cam":
-        hide.append("bearings")
-    return [f"show_{q}=false" for q in hide]
+        hide.insert(2, "bearings")
+    return [f"show_{q}=false" for q in hide] + ([f"wave_generator_angle={phase:g}"] if phase else [])
 
 
 @pytest.fixture(scope="module", params=list(TYPES))
@@ -123,7 +125,7 @@ def drive(request, tmp_path_factory):
     places = {ph: placements(model, ph) for ph in PHASES}
     printed = sorted({p["file"] for p in places[0.0] if p["kind"] == "print"})
     jobs = [(d / f.replace(".stl", ".scad"), d / f, ()) for f in printed]
-    jobs += [(d / "assembly.scad", d / f"loft_{ph:g}.stl", (f"wave_generator_angle={ph}", *_only_flexspline(model)))
+    jobs += [(d / "assembly.scad", d / f"loft_{ph:g}.stl", tuple(_only_flexspline(model, ph)))
              for ph in PHASES]
     with ThreadPoolExecutor(max_workers=2) as pool:
         list(pool.map(lambda j: render_cached(j[0], j[1], *j[2]), jobs))
@@ -198,18 +200,46 @@ def test_no_part_floats(drive, phase):
     assert len(groups) == 1, groups
 
 
+#: What carries what [mm]: these pairs touch, within the clearance of the fit between them (the
+#: output bearing's 0.025 mm radial push fit, the skirt's CS_FIT on the housing) and the polygons.
+CARRIES = [("output_bearing", "housing", 0.05), ("output_bearing", "output_hub", 0.05),
+           ("bearing_spacer_top", "output_bearing", 1e-3), ("bearing_spacer_bottom", "output_bearing", 1e-3),
+           ("bearing_spacer_bottom", "output_hub", 1e-3), ("flexspline", "output_hub", 1e-3),
+           ("spacer", "flexspline", 1e-3), ("wave_generator", "spacer", 1e-3),
+           ("circular_spline", "housing", 1e-3), ("motor_mount", "circular_spline", 1e-3),
+           ("motor_mount", "housing", CS_FIT + 0.05), ("motor", "motor_mount", 1e-3), ("motor_shaft", "motor", 1e-3)]
+#: Turning parts and the standing parts beside them keep generator.kit's RUN_GAP (0.5 mm; 0.4 with the polygons).
+RUNS = [("flexspline", "housing"), ("output_hub", "housing"), ("wave_generator", "motor_mount"),
+        ("flexspline", "motor_mount"), ("bearing_spacer_top", "housing")]
+
+
+@pytest.mark.parametrize("phase", PHASES)
+def test_what_carries_what_touches_and_turning_parts_run_free(drive, phase):
+    """The contacts the kit is designed with, pair by pair: CARRIES; each wave generator bearing on
+    its peg or journal and on the deformed wall (a cam keeps printing's race_gap from it instead);
+    and RUNS apart."""
+    sol, rep = report(drive, phase)
+    far = 4 * _touch(drive["model"].gear_set)
+    wp = drive["model"].wave_parts
+
+    def gap(a, b):
+        return rep.get((a, b), rep.get((b, a), (0.0, far)))[1]
+    pairs = list(CARRIES) + [(f"wave_generator_bearing_{i + 1}", q, 1e-3) for i in range(len(wp.centers))
+                             for q in ("wave_generator", "flexspline")]
+    for a, b, tol in pairs:
+        assert gap(a, b) <= tol, (drive["kind"], phase, a, b, gap(a, b))
+    if wp.kind == "cam":
+        g = gap("wave_generator", "flexspline")
+        print(f"\n{drive['kind']} at {phase:g} deg: cam {g:.4f} mm from the deformed wall (race_gap {wp.race_gap:g})")
+        assert g == pytest.approx(wp.race_gap, abs=0.005)
+    for a, b in RUNS:
+        assert gap(a, b) >= 0.4, (drive["kind"], phase, a, b, gap(a, b))
+
+
 def _outermost(vertices, band=0.05):
     """The vertices within `band` of the largest radius from the z axis."""
     r = np.hypot(vertices[:, 0], vertices[:, 1])
     return vertices[r > r.max() - band]
-
-
-def _circle(points):
-    """Least-squares circle through 2D points (Kasa fit): centre and radius."""
-    x, y = points[:, 0], points[:, 1]
-    A = np.stack([2 * x, 2 * y, np.ones_like(x)], 1)
-    (cx, cy, c), *_ = np.linalg.lstsq(A, x * x + y * y, rcond=None)
-    return np.array([cx, cy]), math.sqrt(c + cx * cx + cy * cy)
 
 
 def test_on_axis_parts_are_on_the_gear_axis(drive):
@@ -226,7 +256,7 @@ def test_on_axis_parts_are_on_the_gear_axis(drive):
             assert np.abs(0.5 * (lo + hi)[:2]).max() < 1e-3, (p["name"], lo, hi)
             rim = _outermost(v)
             sectors = np.unique(np.floor(np.degrees(np.arctan2(rim[:, 1], rim[:, 0])) % 360 / 10))
-            centre, radius = _circle(rim[:, :2])
+            centre, radius = _circle_centre(rim[:, :2])
             assert len(sectors) == 36 and np.hypot(*centre) < 1e-3, (p["name"], len(sectors), centre)
             assert radius == pytest.approx(0.5 * (hi - lo)[0], abs=0.01)
             m = np.array(p["matrix"])
@@ -334,3 +364,25 @@ def test_hardware_models_have_the_real_sizes(drive):
             size, flat = gs["wave_generator.shaft_size"], gs["wave_generator.shaft_flat"]
             assert r.max() == pytest.approx(0.5 * size, abs=1e-4) and v[:, 0].max() == pytest.approx(0.5 * size - flat)
             assert v[:, 2].min() == pytest.approx(-SHAFT_LENGTH) and v[:, 2].max() == 0
+
+
+def test_the_checks_see_a_misplaced_part(drive):
+    """The same measures on three mistakes (four-roller and dual-disk only, to keep the time):
+    the wave generator's bearings left at 0 deg while the cup is deformed for 30 deg push into its
+    wall; the motor lifted 1 mm floats; the circular spline 0.5 mm off the axis runs into the
+    housing's bore."""
+    if drive["kind"] not in ("four-roller", "dual-disk"):
+        pytest.skip("one roller and the disk type are enough to show the checks can fail")
+    sol, _ = assembled(drive, 30.0)
+    at0, _ = assembled(drive, 0.0)
+    tol = _touch(drive["model"].gear_set)
+    bearing = {"flexspline": sol["flexspline"], "stale": at0["wave_generator_bearing_1"]}
+    (v, _), = pair_report(bearing, 1.0).values()
+    lifted = {"motor_mount": sol["motor_mount"], "motor": sol["motor"].translate((0, 0, 1.0))}
+    (_, g), = pair_report(lifted, 4 * tol).values()
+    off = {"housing": sol["housing"], "circular_spline": sol["circular_spline"].translate((0.5, 0, 0))}
+    (w, _), = pair_report(off, 1.0).values()
+    print(f"\n{drive['kind']}: stale bearing {v:.3f} mm^3 into the wall, lifted motor {g:.3f} mm off, "
+          f"circular spline off the axis {w:.3f} mm^3 into the housing")
+    assert v > 100 * FACETS and g > tol and w > 100 * FACETS
+    assert sorted(contact_groups(list(lifted), pair_report(lifted, 4 * tol), tol)[0]) == [["motor"], ["motor_mount"]]
