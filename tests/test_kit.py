@@ -183,6 +183,15 @@ def test_hand_crank_base(tmp_path):
     assert mesh.is_watertight and mesh.bounds[1][2] == pytest.approx(hk.plate + hk.plate_z - hk.z_cs_top + hk.skirt_grip)
     items = {r["item"] for r in bom(model, tmp_path)}
     assert "ball bearing 608" in items and "input base" in items and not any("NEMA" in i for i in items)
+    # hdgear placements: the input bearing's model sits in the base's seat (touching, not overlapping)
+    from generator.placements import placements
+    from mesh_util import pair_report
+    by = {p["name"]: p for p in placements(model, 30.0)}
+    assert "motor" not in by and by["motor_mount"]["item"] == "input base" and by["input_bearing"]["on_axis"]
+    base = solid(mesh, np.array(by["motor_mount"]["matrix"]))
+    ring = solid(trimesh.load(tmp_path / by["input_bearing"]["file"]), np.array(by["input_bearing"]["matrix"]))
+    (overlap, gap), = pair_report({"base": base, "bearing": ring}, 1.0).values()
+    assert overlap < 5e-3 and gap <= 0.5 * model.gear_set["printing.bearing_fit"] + 0.01, (overlap, gap)
 
 
 @pytest.mark.skipif(PRUSA is None, reason="prusa-slicer is not installed (make test installs it)")

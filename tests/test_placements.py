@@ -386,3 +386,27 @@ def test_the_checks_see_a_misplaced_part(drive):
           f"circular spline off the axis {w:.3f} mm^3 into the housing")
     assert v > 100 * FACETS and g > tol and w > 100 * FACETS
     assert sorted(contact_groups(list(lifted), pair_report(lifted, 4 * tol), tol)[0]) == [["motor"], ["motor_mount"]]
+
+
+@pytest.mark.parametrize("shaft, parts", [("d-shaft", {"motor", "motor_shaft"}), ("round", {"input_shaft"}),
+                                          ("hex", {"input_bearing"})])
+def test_the_input_decides_the_bought_parts(shaft, parts, tmp_path):
+    """A D-shaft: the NEMA 17's body and shaft; a round shaft: the shaft alone (the BOM's "round
+    shaft"); a hex crank: the input bearing in the base. Each placed file is one hdgear scad wrote."""
+    model = build_model(load_config(DEMO, [f"wave_generator.shaft={shaft}"]))
+    names = {p["name"] for p in placements(model)}
+    assert names & {"motor", "motor_shaft", "input_shaft", "input_bearing"} == parts
+    from generator.placements import hardware_files
+    written = set(hardware_files(model))
+    assert {p["file"] for p in placements(model) if p["kind"] == "buy"} == written
+
+
+def test_placements_command_errors_are_one_line(capsys):
+    """Bad input: one `hdgear: error:` line, exit 2; the table format prints every part."""
+    for argv, field in ((["--phase", "x"], "--phase"), (["--format", "csv"], "--format"),
+                        (["--set", "wave_generator.roller_angle=50"], "wave_generator.roller_angle")):
+        code, out, err = run_cli(capsys, "placements", str(DEMO), *argv)
+        assert code == 2 and not out and err.startswith(f"hdgear: error: {field}") and err.count("\n") == 1, err
+    code, out, err = run_cli(capsys, "placements", str(DEMO))
+    rows = out.splitlines()[3:]
+    assert code == 0 and [r.split()[0] for r in rows] == [p["name"] for p in placements(build_model(load_config(DEMO)))]
