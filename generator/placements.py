@@ -89,22 +89,22 @@ def extrude(outer: np.ndarray, z0: float, z1: float, hole: np.ndarray | None = N
     k = len(outer)
     if hole is not None and len(hole) != k:
         raise ValueError("the hole needs as many points as the outline")
-    inner = hole if hole is not None else np.zeros((1, 2))
+    inner = hole if hole is not None else np.zeros((1, 2))   # no hole: the caps are fans round the centre
     m = len(inner)
     v = np.concatenate([np.c_[outer, np.full(k, z0)], np.c_[outer, np.full(k, z1)],
                         np.c_[inner, np.full(m, z0)], np.c_[inner, np.full(m, z1)]])
     i = np.arange(k)
     j = (i + 1) % k
-    ob, ot, ib, it = i, k + i, 2 * k + (i if hole is not None else 0 * i), 2 * k + m + (i if hole is not None else 0 * i)
-    obj, otj = j, k + j
+    ob, obj, ot, otj = i, j, k + i, k + j                    # outline: bottom and top, this point and the next
     f = [np.stack([ob, obj, otj], 1), np.stack([ob, otj, ot], 1)]          # outside wall
-    if hole is not None:
-        ibj, itj = 2 * k + j, 2 * k + m + j
+    if hole is None:
+        cb, ct = np.full(k, 2 * k), np.full(k, 2 * k + 1)
+        f += [np.stack([ct, ot, otj], 1), np.stack([cb, obj, ob], 1)]
+    else:
+        ib, ibj, it, itj = 2 * k + i, 2 * k + j, 3 * k + i, 3 * k + j
         f += [np.stack([ib, itj, ibj], 1), np.stack([ib, it, itj], 1),     # the hole's wall, facing the axis
               np.stack([ot, otj, itj], 1), np.stack([ot, itj, it], 1),     # top
               np.stack([ob, ibj, obj], 1), np.stack([ob, ib, ibj], 1)]     # bottom
-    else:
-        f += [np.stack([it, ot, otj], 1), np.stack([ib, obj, ob], 1)]      # fans round the centre
     return v, np.concatenate(f)
 
 

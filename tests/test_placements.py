@@ -31,6 +31,7 @@ from __future__ import annotations
 import json
 import math
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -39,6 +40,7 @@ from generator.bom import bom
 from generator.config import load_config
 from generator.emit.scad import emit
 from generator.kit import CS_FIT
+from generator.layout import part_file
 from generator.model import build_model
 from generator.placements import SAGITTA, SHAFT_LENGTH, placements
 from cli_util import run_cli
@@ -124,7 +126,7 @@ def drive(request, tmp_path_factory):
     emit(model, d)
     places = {ph: placements(model, ph) for ph in PHASES}
     printed = sorted({p["file"] for p in places[0.0] if p["kind"] == "print"})
-    jobs = [(d / f.replace(".stl", ".scad"), d / f, ()) for f in printed]
+    jobs = [(d / part_file(Path(f).stem, "scad"), d / f, ()) for f in printed]
     jobs += [(d / "assembly.scad", d / f"loft_{ph:g}.stl", tuple(_only_flexspline(model, ph)))
              for ph in PHASES]
     with ThreadPoolExecutor(max_workers=2) as pool:
