@@ -56,7 +56,8 @@ TYPES = {"four-roller": [], "two-roller": [], "dual-disk": DUAL_DISK_WIDTH, "cos
 PHASES = (0.0, 30.0, 90.0)
 #: Overlap two placed meshes may have without a designed fit [mm^3]: where two surfaces meet, the
 #: polygons of their circles (OpenSCAD's $fa/$fs, the hardware models' SAGITTA) and float32 STL
-#: coordinates cross by micrometres over a contact's area (measured: at most ~1e-3 mm^3).
+#: coordinates cross by micrometres over a contact's area (measured: at most 1.3e-4 mm^3, a
+#: two-roller's bearing on the deformed wall).
 FACETS = 5e-3
 
 
