@@ -17,7 +17,8 @@ ifneq ($(words $(OUT)),1)
 $(error hdgear: error: OUT="$(OUT)": make cannot use a folder name with a space (or none); choose another OUT)
 endif
 # make PARAMS=name: render each part with the OpenSCAD Customizer parameter set `name` saved in
-# the part's own $(OUT)/<part>.json (OpenSCAD's -p FILE -P NAME); parts without it keep the defaults.
+# the part's own <part>.json beside its .scad, e.g. $(OUT)/print/spacer.json (OpenSCAD's -p FILE -P NAME);
+# parts without it keep the defaults.
 PARAMS   ?=
 PY       := $(VENV)/bin/python
 HDGEAR   := $(VENV)/bin/hdgear
@@ -32,16 +33,27 @@ $(error $(PARAMS_ERROR))
 endif
 endif
 
-PARTS    := flexspline_assembled flexspline circular_spline wave_generator output_flange spacer
+# The output folder's layout (generator/layout.py): the printable parts, each with its source,
+# in $(OUT)/print/; the assembled, deformed state (not for a slicer) in $(OUT)/assembled/.
+PRINTS   := flexspline circular_spline wave_generator output_flange spacer
 KIT      := housing motor_mount output_hub bearing_spacer coupon_bearing coupon_bore coupon_screw coupon_teeth
-PARTS    += $(KIT)
+PRINTS   += $(KIT)
+ASSEMBLED := flexspline_assembled assembly
+PARTS    := flexspline_assembled $(PRINTS)
+PD       := $(OUT)/print
+AD       := $(OUT)/assembled
+# A part's folder: $(call dir_of,part)
+dir_of    = $(if $(filter $(ASSEMBLED),$(1)),$(AD),$(PD))
 LIBFILES := tooth_ring.scad involute.scad circular_spline.scad flexspline.scad wave_generator.scad _hd_common.scad housing.scad coupons.scad
 DATA     := $(OUT)/gear_set_points.scad
-GENERATED := $(PARTS:%=$(OUT)/%.scad) $(OUT)/assembly.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%)
-STLS     := $(PARTS:%=$(OUT)/%.stl)
-PNGS     := $(PARTS:%=$(OUT)/%.png) $(OUT)/assembly.png
+LIB      := $(LIBFILES:%=$(OUT)/lib/%)
+GENERATED := $(PRINTS:%=$(PD)/%.scad) $(ASSEMBLED:%=$(AD)/%.scad) $(DATA) $(LIB)
+STLS     := $(PRINTS:%=$(PD)/%.stl) $(AD)/flexspline_assembled.stl
+PNGS     := $(PRINTS:%=$(PD)/%.png) $(ASSEMBLED:%=$(AD)/%.png)
 PROFILES := circular_spline flexspline flexspline_assembled
-DXFS     := $(PROFILES:%=$(OUT)/%.dxf) $(PROFILES:%=$(OUT)/%.svg)
+DXFS     := $(foreach p,$(PROFILES),$(call dir_of,$(p))/$(p).dxf $(call dir_of,$(p))/$(p).svg)
+# The flat layout of earlier versions rendered every file at the top of $(OUT): stale there now.
+FLAT_RENDERS = $(wildcard $(foreach p,$(PARTS) output_flange assembly exploded,$(foreach e,stl 3mf png gif dxf svg,$(OUT)/$(p).$(e) $(OUT)/$(p).$(e).log)))
 SOURCES  := $(wildcard generator/*.py generator/*/*.py templates/*.j2 scad/*.scad)
 
 # Newer OpenSCAD (after 2021.01) has the much faster Manifold backend: use it where present.
@@ -52,6 +64,8 @@ OPENSCAD_FLAGS = $(shell $(OPENSCAD) --help 2>&1 | grep -q -- '--backend' && ech
 .SECONDEXPANSION:
 
 all: stl 3mf summary
+	@echo "hdgear: print files (STL and 3MF, laid as they print): $(PD)/; summary: $(OUT)/print_summary.md"
+	@echo "hdgear: assembled, deformed state (to look at, not to print): $(AD)/"
 
 # The venv holds exactly the tested set: every package pinned in constraints.txt (`make upgrade`
 # moves the pins). pip's output goes to $(VENV)/pip.log; a failure prints its tail.
@@ -80,6 +94,8 @@ test-tools:
 scad: $(OUT)/.stamp
 $(OUT)/.stamp: $(CONFIG) $(VENV)/.installed $(SOURCES)
 	$(HDGEAR) scad $(CONFIG) --out $(OUT) >/dev/null
+	@if [ -n "$(FLAT_RENDERS)" ]; then rm -f $(FLAT_RENDERS); \
+	  echo "hdgear: removed the meshes and pictures make rendered at the top of $(OUT)/ before the print/ and assembled/ folders (they are rendered there now)"; fi
 	@touch $@
 # A generated file deleted by hand: run hdgear again (the stamp alone would say all is fresh).
 $(GENERATED): $(OUT)/.stamp
@@ -90,22 +106,24 @@ $(GENERATED): $(OUT)/.stamp
 # (After hdgear has made the folder: it writes only into a new, empty or its own folder.)
 $(OUT)/.params: FORCE | $(OUT)/.stamp
 	@echo '$(PARAMS)' | cmp -s - $@ || echo '$(PARAMS)' > $@
+# In the pattern rules below, $* is the part's path in $(OUT) (print/spacer, assembled/assembly).
 PARAMSET = $(OUT)/.params $$(if $(PARAMS),$$(wildcard $(OUT)/$$*.json))
-# The OpenSCAD arguments that apply the set to part $*, where its .json has it.
+# The OpenSCAD arguments that apply the set to part $* (its .json beside it), where the .json has it.
 USE_PARAMS = set -- ; if $(PYTHON3) scripts/param_set.py has $(OUT)/$*.json '$(PARAMS)'; then \
 	  set -- -p $(OUT)/$*.json -P '$(PARAMS)'; fi
+# What every render of a part needs besides its own .scad.
+NEEDS    = $(DATA) $(LIB) $(PARAMSET)
 
 stl: $(STLS)
-$(OUT)/%.stl: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
+$(OUT)/%.stl: $(OUT)/%.scad $(NEEDS) | openscad
 	@$(USE_PARAMS); scripts/render.sh $(OPENSCAD) $< $@ $(OPENSCAD_FLAGS) "$$@" --export-format binstl
 
 # Print files: every printable part also as 3MF (OpenSCAD's own export, read by PrusaSlicer),
 # and the one-page print summary (masses from the meshes; grams and hours once `make slice` ran).
-PRINTS   := $(filter-out flexspline_assembled output_flange,$(PARTS))
-3MFS     := $(PRINTS:%=$(OUT)/%.3mf)
+3MFS     := $(PRINTS:%=$(PD)/%.3mf)
 GCODES   := $(PRINTS:%=$(OUT)/gcode/%.gcode)
 3mf: $(3MFS)
-$(OUT)/%.3mf: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
+$(OUT)/%.3mf: $(OUT)/%.scad $(NEEDS) | openscad
 	@$(USE_PARAMS); scripts/render.sh $(OPENSCAD) $< $@ $(OPENSCAD_FLAGS) "$$@"
 summary: $(OUT)/print_summary.md
 $(OUT)/print_summary.md: $(STLS) $(wildcard $(GCODES)) $(VENV)/.installed
@@ -117,29 +135,29 @@ slice: $(GCODES)
 	@rm -f $(OUT)/print_summary.md
 	@$(MAKE) --no-print-directory summary CONFIG=$(CONFIG) OUT=$(OUT)
 	@cat $(OUT)/print_summary.md
-$(OUT)/gcode/%.gcode: $(OUT)/%.stl profiles/rigid.ini profiles/flexspline.ini | test-tools
+$(OUT)/gcode/%.gcode: $(PD)/%.stl profiles/rigid.ini profiles/flexspline.ini | test-tools
 	@scripts/slice.sh $< $@ profiles/rigid.ini $(if $(filter flexspline,$*),profiles/flexspline.ini)
 
 png: $(PNGS)
-$(OUT)/%.png: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
+$(OUT)/%.png: $(OUT)/%.scad $(NEEDS) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	@$(USE_PARAMS); scripts/render.sh "xvfb-run -a $(OPENSCAD)" $< $@ "$$@" --imgsize=1200,900 --viewall --autocenter --colorscheme=Tomorrow \
 	  -D '$$vpr=undef' -D '$$vpt=undef' -D '$$vpd=undef'   # --viewall frames the part (the files' $$vp* are for the GUI)
 
 # The assembly turning a full revolution (an animated GIF) and an exploded view of the parts.
-gif: $(OUT)/assembly.gif $(OUT)/exploded.png
-$(OUT)/assembly.gif: $(OUT)/assembly.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) | openscad
+gif: $(AD)/assembly.gif $(AD)/exploded.png
+$(AD)/assembly.gif: $(AD)/assembly.scad $(DATA) $(LIB) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	@PY=$(PY) scripts/make_gif.sh $< $@
-$(OUT)/exploded.png: $(OUT)/assembly.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) | openscad
+$(AD)/exploded.png: $(AD)/assembly.scad $(DATA) $(LIB) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	$(PY) -m generator.animate exploded $< $@
 
 # 2D profiles for laser or wire-EDM cutting and for checking in other CAD.
 dxf: $(DXFS)
-$(OUT)/%.dxf: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
+$(OUT)/%.dxf: $(OUT)/%.scad $(NEEDS) | openscad
 	@$(USE_PARAMS); scripts/render.sh $(OPENSCAD) $< $@ "$$@" -D profile_2d=true
-$(OUT)/%.svg: $(OUT)/%.scad $(DATA) $(LIBFILES:%=$(OUT)/lib/%) $(PARAMSET) | openscad
+$(OUT)/%.svg: $(OUT)/%.scad $(NEEDS) | openscad
 	@$(USE_PARAMS); scripts/render.sh $(OPENSCAD) $< $@ "$$@" -D profile_2d=true
 
 # The SCAD library's reference (openscad-docsgen, pictures under xvfb-run) in build/docs/scad/.

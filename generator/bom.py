@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from . import layout
 from .bearings import screw_length
 from .model import GearModel
 
@@ -21,7 +22,8 @@ def bom(model: GearModel, out_dir: str | Path | None = None) -> list[dict]:
 
     kind is "print" or "buy"; spec says which file or which size; use what it is for. Printed rows
     have ``file`` (the STL, relative to the output folder) and ``mass_g``: the mesh's volume times
-    the filament density (solid; None while the STL is not built). `out_dir` is the output folder
+    the filament density (solid; None while the STL is not built); the path is
+    :func:`generator.layout.part_file`'s (``print/housing.stl``). `out_dir` is the output folder
     (default ``out/<gear set name>``). Bought rows have ``file`` and ``mass_g`` None.
     """
     rows = _bom_rows(model)
@@ -61,8 +63,10 @@ def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
     for name, c in model.coupons.items():
         prints.append(_row("print", f"fit coupon ({name})", 1, f"coupon_{name}.stl, PETG",
                            f"print first: sets {c['field']} (docs/printing.md, Fit allowances)"))
-    for r in prints:
-        r["file"] = r["spec"].split(",")[0]
+    for r in prints:   # the spec names the part's STL; file is its place in the output folder
+        name, rest = r["spec"].split(",", 1)
+        r["file"] = layout.part_file(Path(name).stem, "stl")
+        r["spec"] = f"{r['file']},{rest}"
     b = hk.bearing
     kit = [_row("buy", f"ball bearing {b.name}", 1, f"{b.bore:g} x {b.outside:g} x {b.width:g} mm, -ZZ or -2RS "
                 f"(618{b.name[2:]} in ISO 15)", "the output bearing: outer race in the housing, inner race on the output hub")]

@@ -188,6 +188,8 @@ class OutputFolder:
         self._stage: Path | None = None
         self._staged: dict[str, dict] = {}  # rel -> {"action", "hash", "backup"?}
         self._manifest: dict = {}
+        self._formers: dict[str, str] = {}  # former rel -> rel: files that move (another layout)
+        self._moves: list[dict] = []        # {"rel", "from"}: moved in the commit, content staged
         self._committed = False
 
     # --- entering: checks, lock, recovery ---------------------------------------------
@@ -325,9 +327,22 @@ class OutputFolder:
             raise OSError(e.errno, e.strerror, str(self._target(rel))) from None
         self._register(rel, path)
 
-    def put(self, rel: str, data: str | bytes) -> None:
-        """Stage the file `rel` with this content."""
+    def put(self, rel: str, data: str | bytes, former: str | None = None, adapt=None) -> None:
+        """Stage the file `rel` with this content.
+
+        ``former``: where an earlier hdgear wrote this file (another layout of the folder). Where
+        the manifest lists it and nothing is at `rel` yet, the file moves: unchanged, it is
+        simply written at `rel` (and the former file removed); edited by hand, the user's text
+        (through ``adapt(bytes) -> bytes``, e.g. its paths set for the new folder) moves to `rel`
+        and is kept as the edit it is, with a notice; with ``force`` it goes to `rel`'s
+        ``.edited`` name instead and `rel` is regenerated.
+        """
         data = _as_bytes(data)
+        if former is not None and former != rel and self._migrates(rel, former):
+            self._formers[former] = rel
+            if self.state(former) == "edited":
+                self._migrate_edited(rel, data, former, adapt)
+                return
         state = self.state(rel, data)                # refuse early, before writing anything
         if state == "same":
             self._staged[rel] = {"action": "same", "hash": content_hash(data)}
@@ -335,6 +350,60 @@ class OutputFolder:
         with self.staging_path(rel) as path:
             with open(path, "wb") as f:
                 f.write(data)
+
+    def _migrates(self, rel: str, former: str) -> bool:
+        entry = self._manifest.get(former)
+        return (entry is not None and entry["by"] == self.owner and rel not in self._manifest
+                and os.path.lexists(self._target(former)))
+
+    def moving(self, former: str) -> bool:
+        """Whether this run moves the file hdgear wrote at `former` to its new place (see put)."""
+        return former in self._formers
+
+    def _stage_move(self, src: str, dest: str, data: bytes) -> None:
+        """Stage moving the file at `src` to `dest` with the content `data`, in the commit."""
+        path = self._stage / "new" / dest
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data)
+        self._moves.append({"rel": dest, "from": src})
+
+    def _migrate_edited(self, rel: str, data: bytes, former: str, adapt) -> None:
+        src = self._target(former)
+        try:
+            mine = src.read_bytes()
+        except OSError as e:
+            raise OSError(e.errno, e.strerror, str(src)) from None
+        mine = adapt(mine) if adapt is not None else mine
+        self.state(rel, data)                        # nothing in the way at the new place
+        target = self._target(rel)
+        if self.force:
+            backup = backup_name(target).relative_to(self.path).as_posix()
+            self.put(rel, data)
+            self._stage_move(former, backup, mine)
+            self.notices.append(f"{src}: edited by hand, in the folder's earlier layout; your version is now "
+                                f"{self.path / backup}, and the file is regenerated as {target}")
+            return
+        with self.staging_path(rel) as path:          # registers a "create"; made a move below
+            path.write_bytes(mine)
+        self._staged[rel] = {"action": "relocate", "hash": content_hash(data), "from": former}
+        how = f"`{self.command} --force`" if self.command else "the same command with --force"
+        self.notices.append(f"{src}: edited by hand, in the folder's earlier layout: moved to {target} (its use/include "
+                            f"lines now point from there) and kept as it is, not regenerated; {how} regenerates it "
+                            f"and keeps your version as {backup_name(target).name}")
+
+    def move_along(self, src: str, dest: str) -> None:
+        """Move a file hdgear did not write (e.g. OpenSCAD's Customizer sets beside a part that
+        moves) from `src` to `dest` in the commit, with a notice; where something is at `dest`
+        already, leave both and say so."""
+        source, target = self._target(src), self._target(dest)
+        if src in self._manifest or not source.is_file() or source.is_symlink():
+            return
+        if os.path.lexists(target) or dest in self._staged:
+            self.notices.append(f"{source}: belongs beside {target.with_suffix('.scad')} now, but {target} is "
+                                f"there already: left where it is")
+            return
+        self._stage_move(src, dest, source.read_bytes())
+        self.notices.append(f"{source}: moved to {target}, beside the part it belongs to")
 
     def _register(self, rel: str, path: Path) -> None:
         data = path.read_bytes()
@@ -365,18 +434,26 @@ class OutputFolder:
         Returns {rel: action} with action "same", "create", "replace", "backup", "keep" or "remove".
         """
         ops = []
+        made_here: set[str] = set()
+
+        def made(rel):
+            # Folders a new file needs that do not exist yet (and no earlier op makes): a rollback
+            # removes them again.
+            new = [q.relative_to(self.path).as_posix() for q in self._target(rel).parents
+                   if not os.path.lexists(q) and q.relative_to(self.path).as_posix() not in made_here]
+            made_here.update(new)
+            return new
         for rel, s in self._staged.items():
-            if s["action"] in ("create", "replace", "backup"):
-                # Folders a new file needs that do not exist yet: a rollback removes them again.
-                made = [q.relative_to(self.path).as_posix() for q in self._target(rel).parents
-                        if not os.path.lexists(q)]
-                ops.append({"rel": rel, **s, "made": made})
+            if s["action"] in ("create", "replace", "backup", "relocate"):
+                ops.append({"rel": rel, **s, "made": made(rel)})
+        for mv in self._moves:
+            ops.append({"rel": mv["rel"], "action": "relocate", "from": mv["from"], "made": made(mv["rel"])})
         manifest = {rel: e for rel, e in self._manifest.items() if e["by"] != self.owner or rel in self._staged}
         for rel, s in self._staged.items():
             manifest[rel] = {"hash": s["hash"], "by": self.owner}
         result = {rel: s["action"] for rel, s in self._staged.items()}
         for rel, e in self._manifest.items():           # the owner's files this run no longer writes
-            if e["by"] != self.owner or rel in self._staged:
+            if e["by"] != self.owner or rel in self._staged or rel in self._moved_away():
                 continue
             target = self._target(rel)
             if not os.path.lexists(target):
@@ -411,6 +488,10 @@ class OutputFolder:
         self._finish()
         return result
 
+    def _moved_away(self) -> set[str]:
+        return {s["from"] for s in self._staged.values() if s["action"] == "relocate"} | \
+               {mv["from"] for mv in self._moves}
+
     def _apply(self, op: dict) -> None:
         rel, act, stage = op["rel"], op["action"], self._stage
         target = self._target(rel)
@@ -432,6 +513,13 @@ class OutputFolder:
         elif act == "remove":
             old.parent.mkdir(parents=True, exist_ok=True)
             os.replace(target, old)
+        elif act == "relocate":                      # the file at "from" becomes `rel` (staged content)
+            kept = stage / "old" / op["from"]
+            kept.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(self._target(op["from"]), kept)
+            for parent in reversed(op["made"]):
+                os.makedirs(self.path / parent, exist_ok=True)
+            os.replace(new, target)
 
     def _undo(self, ops) -> None:
         """Put back what `ops` changed; safe to run on ops that were done only in part."""
@@ -487,6 +575,17 @@ def _undo_ops(folder: Path, stage: Path, ops) -> None:
             elif act in ("replace", "remove"):
                 if old.exists():
                     os.replace(old, target)
+            elif act == "relocate":
+                if not new.exists() and target.is_file():
+                    os.unlink(target)
+                kept = stage / "old" / op["from"]
+                if kept.exists():
+                    os.replace(kept, folder.joinpath(*Path(op["from"]).parts))
+                for parent in op.get("made", []):
+                    try:
+                        os.rmdir(folder / parent)
+                    except OSError:
+                        break
             elif act == "backup":
                 if os.path.lexists(folder / op["backup"]):
                     os.replace(folder / op["backup"], target)

@@ -1,16 +1,74 @@
 """Where each generated file lives inside a gear set's output folder.
 
 One place for the folder layout, so the bill of materials, the print summary, ``hdgear
-placements`` and the Makefile name the same file.  Paths are relative to the output folder,
-with ``/`` as separator.
+placements``, the generated ``.scad`` files' ``use``/``include`` lines and the Makefile name the
+same file.  Paths are relative to the output folder, with ``/`` as separator::
+
+    out/<set>/
+      print/        every printable part, laid in print orientation: <part>.scad (its source, safe
+                    to edit), <part>.stl and <part>.3mf (for the slicer), <part>.png
+      assembled/    the drive assembled and deformed, for looking at, never for a slicer:
+                    flexspline_assembled.*, assembly.* (and the GIF and exploded view)
+      gcode/        what `make slice` wrote, one per printable part
+      lib/          the SCAD library the parts use
+      gear_set_points.scad, print_summary.md
+
+A part's ``.scad`` source sits beside its meshes: editing ``print/housing.scad`` and running
+``make`` renders ``print/housing.stl`` and ``.3mf`` next to it, and OpenSCAD's Customizer saves
+its parameter sets as ``print/housing.json`` there too.
 """
 
 from __future__ import annotations
 
+import posixpath
+
 #: Files that show the drive assembled and deformed: for looking at, never for a slicer.
 ASSEMBLED_PARTS = ("flexspline_assembled", "assembly")
+#: The folder of the printable parts, and that of the assembled, non-printable files.
+PRINT_DIR = "print"
+ASSEMBLED_DIR = "assembled"
+#: The gear set's numbers, included by every file that needs them.
+DATA_FILE = "gear_set_points.scad"
+#: The SCAD library's copy, used by the parts.
+LIBRARY_DIR = "lib"
+#: The slicer's output (`make slice`).
+GCODE_DIR = "gcode"
+#: Pictures of the assembly that are no part's own file.
+ASSEMBLED_PICTURES = ("assembly.gif", "exploded.png")
+
+
+def part_dir(part: str) -> str:
+    """The folder of part ``part``'s files: ``assembled`` for the assembled state, else ``print``."""
+    return ASSEMBLED_DIR if part in ASSEMBLED_PARTS else PRINT_DIR
 
 
 def part_file(part: str, ext: str = "stl") -> str:
-    """The output-folder-relative path of part ``part``'s ``.ext`` file (e.g. ``housing.stl``)."""
+    """The output-folder-relative path of part ``part``'s ``.ext`` file (e.g. ``print/housing.stl``)."""
+    return f"{part_dir(part)}/{part}.{ext}"
+
+
+def scad_file(part: str) -> str:
+    """The part's OpenSCAD source (beside its meshes, e.g. ``print/housing.scad``)."""
+    return part_file(part, "scad")
+
+
+def gcode_file(part: str) -> str:
+    """What ``make slice`` writes for a printable part (``gcode/housing.gcode``)."""
+    return f"{GCODE_DIR}/{part}.gcode"
+
+
+def library_file(name: str) -> str:
+    """A library file's copy in the output folder (``lib/tooth_ring.scad``)."""
+    return f"{LIBRARY_DIR}/{name}"
+
+
+def relative(from_file: str, to_file: str) -> str:
+    """The path of ``to_file`` as written in ``from_file`` (OpenSCAD resolves ``use <...>`` and
+    ``include <...>`` from the including file's folder), both output-folder-relative."""
+    return posixpath.relpath(to_file, posixpath.dirname(from_file) or ".")
+
+
+def flat_file(part: str, ext: str = "scad") -> str:
+    """Where hdgear before the print/ and assembled/ folders put the file (``housing.scad``):
+    what the upgrade of such a folder looks for."""
     return f"{part}.{ext}"

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import layout
+
 ROOT = Path(__file__).resolve().parents[1]
 PROFILES = ROOT / "profiles"
 
@@ -89,7 +91,7 @@ def print_summary(model, out_dir: str | Path) -> str:
     total_solid = total_sliced = 0.0
     for r in rows:
         part = Path(r["file"]).stem
-        st = gcode_stats(out_dir / "gcode" / f"{part}.gcode")
+        st = gcode_stats(out_dir / layout.gcode_file(part))
         grams = st["grams"] if st and st["grams"] is not None else None
         mass = r["mass_g"]
         total_solid += (mass or 0.0) * r["qty"]

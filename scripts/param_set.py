@@ -8,7 +8,8 @@ when the file or the set is missing, so make asks here first:
 
   param_set.py has OUT/part.json NAME    exit 0 if that file has the set, else 1 (the part then
                                          keeps its defaults)
-  param_set.py check OUT NAME            exit 1 with one line unless some OUT/*.json has the set
+  param_set.py check OUT NAME            exit 1 with one line unless some part's .json in OUT has the
+                                         set (OUT/print/*.json, OUT/assembled/*.json)
 """
 
 import json
@@ -40,11 +41,13 @@ def main(argv: list[str]) -> int:
         return 0 if name and name in sets(Path(where)) else 1
     if not name:
         return 0
-    files = sorted(f for f in Path(where).glob("*.json") if not f.name.startswith("."))
+    # beside each part's .scad: OUT/print/, OUT/assembled/ (generator/layout.py)
+    files = sorted(f for d in ("print", "assembled") for f in (Path(where) / d).glob("*.json")
+                   if not f.name.startswith("."))
     having = [f.name for f in files if name in sets(f)]
     if not having:
         known = sorted({s for f in files for s in sets(f)})
-        sys.exit(f"hdgear: error: PARAMS={name}: no parameter set of that name in {where}/*.json "
+        sys.exit(f"hdgear: error: PARAMS={name}: no parameter set of that name in {where}/print/*.json or {where}/assembled/*.json "
                  + (f"(the sets there: {', '.join(known)})" if known else
                     "(save one from OpenSCAD's Customizer: it writes part.json beside part.scad)"))
     return 0

@@ -8,12 +8,15 @@ from __future__ import annotations
 
 import functools
 import math
+import posixpath
+import re
 import sys
 from pathlib import Path
 
 import jinja2
 import numpy as np
 
+from .. import layout
 from ..fileio import OutputFolder
 from ..model import GearModel
 
@@ -27,7 +30,7 @@ PARTS = ("flexspline_assembled", "flexspline", "circular_spline", "wave_generato
 KIT_PARTS = ("housing", "motor_mount", "output_hub", "bearing_spacer",
              "coupon_bearing", "coupon_bore", "coupon_screw", "coupon_teeth")
 PREVIEW = ("assembly",)
-DATA_FILE = "gear_set_points.scad"
+DATA_FILE = layout.DATA_FILE
 LIBRARY_FILES = ("tooth_ring.scad", "involute.scad", "circular_spline.scad", "flexspline.scad",
                  "wave_generator.scad", "_hd_common.scad", "housing.scad", "coupons.scad")
 
@@ -82,7 +85,12 @@ def _env() -> jinja2.Environment:
 
 
 def render_files(model: GearModel) -> dict[str, str]:
-    """Render every generated file's text, keyed by file name."""
+    """Render every generated file's text, keyed by its path in the output folder (generator.layout).
+
+    Each file's ``use <...>`` and ``include <...>`` lines are relative to its own folder: ``lib``
+    (the library's folder, with a trailing ``/``), ``data_path`` (the gear set's numbers) and
+    ``scad_of(part)`` (another part's source) are given per file.
+    """
     gs = model.gear_set
     prec = gs["output.precision"]
     d = _decimals(prec)
@@ -94,8 +102,30 @@ def render_files(model: GearModel) -> dict[str, str]:
     env = _env()
     out = {DATA_FILE: env.get_template("gear_set_points.scad.j2").render(**ctx)}
     for name in PARTS + KIT_PARTS + PREVIEW:
-        out[f"{name}.scad"] = env.get_template(f"{name}.scad.j2").render(**ctx)
+        rel = layout.scad_file(name)
+        here = {"lib": layout.relative(rel, layout.LIBRARY_DIR) + "/",
+                "data_path": layout.relative(rel, DATA_FILE),
+                "scad_of": lambda part, rel=rel: layout.relative(rel, layout.scad_file(part))}
+        out[rel] = env.get_template(f"{name}.scad.j2").render(**ctx, **here)
     return out
+
+
+_USE_LINE = re.compile(rb"^(?P<head>[ \t]*(?:use|include)[ \t]*<)(?P<path>[^>\n]+)(?P<tail>>)", re.M)
+
+
+def relocated(text: bytes, old_rel: str, new_rel: str, moved: dict[str, str]) -> bytes:
+    """A file's text moved from ``old_rel`` to ``new_rel`` in the output folder, its ``use <...>`` and
+    ``include <...>`` lines pointing at the same files as before (``moved``: old path -> new path
+    of every generated file; paths no generated file had stay as they are)."""
+    old_dir = posixpath.dirname(old_rel)
+
+    def repl(m):
+        target = posixpath.normpath(posixpath.join(old_dir, m["path"].decode("utf-8", "surrogateescape")))
+        if target not in moved:
+            return m[0]
+        new = layout.relative(new_rel, moved[target]).encode("utf-8", "surrogateescape")
+        return m["head"] + new + m["tail"]
+    return _USE_LINE.sub(repl, text)
 
 
 def emit(model: GearModel, out_dir: str | Path, force: bool = False, notify=None) -> list[Path]:
@@ -111,11 +141,22 @@ def emit(model: GearModel, out_dir: str | Path, force: bool = False, notify=None
     """
     files = render_files(model)  # any error here happens before the folder is touched
     for lib in LIBRARY_FILES:  # beside the parts, in lib/: the folder renders anywhere
-        files[f"lib/{lib}"] = (LIBRARY / lib).read_bytes()
+        files[layout.library_file(lib)] = (LIBRARY / lib).read_bytes()
     command = model.meta.get("command", "") if isinstance(model.meta, dict) else ""
+    # A folder of the flat layout (every part's .scad at the top, before print/ and assembled/):
+    # each part's file moves to its new place, an edit with it (its use/include lines set for
+    # the new folder), and the Customizer's parameter sets beside it follow it.
+    flat = {layout.flat_file(p): layout.scad_file(p) for p in PARTS + KIT_PARTS + PREVIEW}
+    moved = {**flat, **{rel: rel for rel in files if rel not in flat.values()}}
     with OutputFolder(out_dir, owner="scad", command=command, force=force) as folder:
         for name, text in files.items():
-            folder.put(name, text)
+            former = next((old for old, new in flat.items() if new == name), None)
+            folder.put(name, text, former=former,
+                       adapt=None if former is None else
+                       functools.partial(relocated, old_rel=former, new_rel=name, moved=moved))
+        for old, new in flat.items():
+            if folder.moving(old):
+                folder.move_along(posixpath.splitext(old)[0] + ".json", posixpath.splitext(new)[0] + ".json")
         folder.commit()
     if notify is None:
         notify = lambda text: print(f"hdgear: notice: {text}", file=sys.stderr)  # noqa: E731
