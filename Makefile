@@ -35,7 +35,7 @@ endif
 
 # The output folder's layout (generator/layout.py): the printable parts, each with its source,
 # in $(OUT)/print/; the assembled, deformed state (not for a slicer) in $(OUT)/assembled/.
-PRINTS   := flexspline circular_spline wave_generator output_flange spacer
+PRINTS   := flexspline circular_spline wave_generator spacer
 KIT      := housing motor_mount output_hub bearing_spacer coupon_bearing coupon_bore coupon_screw coupon_teeth
 PRINTS   += $(KIT)
 ASSEMBLED := flexspline_assembled assembly

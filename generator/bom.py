@@ -10,7 +10,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import layout
-from .bearings import screw_length
 from .model import GearModel
 
 #: Suggested filament for each printed part, given the flexspline's material.
@@ -43,12 +42,10 @@ def bom(model: GearModel, out_dir: str | Path | None = None) -> list[dict]:
 
 
 def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
-    """The housing kit replaces the bare gear set's output flange and its hub screws; it adds its
-    printed parts, the output bearing, the screws of the housing (each length checked against its
-    stack in generator/kit.py), nuts and inserts."""
-    gs = model.gear_set
-    prints = [r for r in rows if r["kind"] == "print" and r["item"] != "output flange"]
-    buys = [r for r in rows if r["kind"] == "buy" and not r["item"].startswith(("socket head", "hex nut", "screw"))]
+    """The housing kit around the gear set: its printed parts, the output bearing, the screws of the
+    housing (each length checked against its stack in generator/kit.py), nuts and inserts."""
+    prints = [r for r in rows if r["kind"] == "print"]
+    buys = [r for r in rows if r["kind"] == "buy"]
     cover = ("input base", "the hand crank's base: holds the input bearing, grips the housing; print plate down")\
         if hk.input_bearing else ("motor mount", "holds the NEMA 17 on the housing's axis; print plate down")
     prints += [
@@ -92,7 +89,6 @@ def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
 def _bom_rows(model: GearModel) -> list[dict]:
     gs = model.gear_set
     wp = model.wave_parts
-    cup, kit, screw = model.cup, model.kit, model.screw
     mat = gs["flexspline.material"]
     rows = [
         _row("print", "flexspline", 1, f"flexspline.stl, {mat}", "the flexible cup with the outer teeth; print "
@@ -102,8 +98,6 @@ def _bom_rows(model: GearModel) -> list[dict]:
         _row("print", "wave generator", 1, f"wave_generator.stl, {RIGID}",
              {"cam": "the cam; print flat", "rollers": "the roller carrier; print plate down",
               "disks": "the eccentric hub; print upright"}[wp.kind]),
-        _row("print", "output flange", 1, f"output_flange.stl, {RIGID}", "bolted under the flexspline's hub; "
-             "print nut traps down"),
         _row("print", "spacer", 1, f"spacer.stl, {RIGID}", "holds the wave generator in the tooth ring's plane; "
              "print upright"),
     ]
@@ -116,21 +110,8 @@ def _bom_rows(model: GearModel) -> list[dict]:
     elif wp.kind == "disks":
         rows.append(_row("buy", "bearing (custom)", 2, f"outside {2 * wp.radius:.2f} mm",
                          "the dual-disk's disks (no standard bearing is set: wave_generator.disk_bearing)"))
-    grip = cup.hub_thickness + kit.flange_thickness - kit.nut_depth
-    L = screw_length(grip, screw.nut_height)
-    rows.append(_row("buy", f"socket head cap screw {screw.name} x {L}", cup.bolts[0], "ISO 4762 / DIN 912",
-                     "flexspline hub to output flange, heads inside the cup"))
-    rows.append(_row("buy", f"hex nut {screw.name}", cup.bolts[0], "ISO 4032 / DIN 934",
-                     "in the output flange's nut traps"))
-    n_cs = model.cs_bolts[0]
-    if n_cs == 0:
-        pass  # a rim too narrow for mounting holes (the build warns): nothing to buy for it
-    elif abs(model.cs_bolts[1] - (screw.diameter + gs["printing.hole_clearance"])) < 1e-6:
-        rows.append(_row("buy", f"socket head cap screw {screw.name}", n_cs,
-                         f"{screw.name} x ({gs['flexspline.width']:g} mm + your base), with nuts or into the base",
-                         "circular spline to a base plate or stand"))
-    else:
-        rows.append(_row("buy", "screw", n_cs, f"{model.cs_bolts[1]:g} mm holes", "circular spline to a base"))
+    # The screws (the flexspline's hub to the output hub, the circular spline to the housing, ...)
+    # are the housing kit's: _with_kit.
     inp = wp.input
     if inp.kind == "hex":
         rows.append(_row("buy", f"hex key {gs['wave_generator.shaft_size']:g} mm", 1, "L-shaped Allen key",

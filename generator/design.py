@@ -392,8 +392,7 @@ class Design:
         self._check_rim()
         from .model import kit_dims, part_placements
         cup = self.cup
-        flange_t = kit_dims(gs, cup, wp, 0.0).flange_thickness
-        _, bottom = part_placements(gs, cup, wp, flange_t)
+        _, bottom = part_placements(gs, cup, wp)
         self.check_kit(cup, kit_dims(gs, cup, wp, bottom - cup.hub_thickness))
         self._checked_geometry = True
         return self
@@ -537,27 +536,17 @@ class Design:
                                 f"more than the wave generator leaves round the axis ({2 * max(room, 0):.2f} mm)")
 
     def check_kit(self, cup, kit):
-        """The output flange and the cup's hub as flexspline_output_flange() and flexspline_cup() assert them."""
-        gs = self.gs
+        """The cup's hub as flexspline_cup() asserts it, and the spacer's wall (the output hub that bolts
+        to the cup's hub is generator.kit's, checked there)."""
         count, hole, circle = cup.bolts
         rc = 0.5 * circle
-        screw = gs["printing.screw"]
         # The cup's hub: holes between the bore and the hub's edge, apart from each other.
         if not (rc - 0.5 * hole > 0.5 * cup.bore and rc + 0.5 * hole < 0.5 * cup.hub_diameter
                 and hole < circle * math.sin(math.pi / count)):
             raise GeometryError(f"printing.screw: {count} {hole:g} mm holes on the {circle:g} mm bolt circle do not fit "
                                 f"the flexspline's {cup.hub_diameter:g} mm hub round its {cup.bore:g} mm bore; allowed: "
                                 f"a smaller screw, or a larger gear")
-        around = max(0.5 * hole, kit.nut_flats / math.sqrt(3))
-        if not (rc + around < 0.5 * kit.flange_diameter and 2 * rc * math.sin(math.pi / count) > 2 * around):
-            raise GeometryError(f"printing.screw: the {screw} nut traps ({kit.nut_flats:g} mm across flats) on the "
-                                f"{circle:g} mm bolt circle do not fit the {kit.flange_diameter:g} mm output flange; "
-                                f"allowed: a smaller screw, or a larger gear")
         hole_r = self.input_bore.radius
-        if not rc - around > hole_r:
-            raise GeometryError(f"wave_generator.shaft_size: the output flange's {2 * hole_r:.2f} mm centre hole "
-                                f"reaches the {screw} nut traps on the {circle:g} mm bolt circle; allowed: a centre "
-                                f"hole of at most {2 * (rc - around):.2f} mm")
         if not kit.spacer_outside > kit.spacer_inside:
             raise GeometryError(f"wave_generator.shaft_size: the spacer round the {2 * hole_r:.2f} mm input has no "
                                 f"wall left inside the screw heads")

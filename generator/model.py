@@ -144,19 +144,12 @@ def cup_dims(gs: GearSet) -> CupDims:
 
 @dataclass(frozen=True)
 class KitDims:
-    """The printed kit around the gears: output flange, spacer, circular spline flange [mm].
+    """The spacer between the cup's hub and the wave generator [mm] (the rest of the printed kit
+    is generator.kit's HousingKit).
 
-    output_flange : diameter, thickness, nut trap across flats and depth, pointer length
-        (from the axis) and width
     spacer : outside and inside diameter, length (from the cup's hub up to the wave generator)
     """
 
-    flange_diameter: float
-    flange_thickness: float
-    nut_flats: float
-    nut_depth: float
-    pointer_radius: float
-    pointer_width: float
     spacer_outside: float
     spacer_inside: float
     spacer_length: float
@@ -331,30 +324,20 @@ def mounting_holes(root_radius: float, rim: float, hole: float | None = None, wa
 
 
 def kit_dims(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts, spacer_length: float) -> KitDims:
-    """Output flange and spacer sizes.
-
-    The output flange clamps the cup's hub from below: as wide as the hub, nut traps for
-    printing.screw on the bolt circle (open to the bed), a pointer that shows the output
-    turning. The spacer is a tube standing on the hub inside the bolt heads, as wide as
+    """The spacer's sizes: a tube standing on the cup's hub inside the bolt heads, as wide as
     they allow (at most 14 mm), holding the wave generator in the tooth ring's plane.
     """
     p = gs.printing
     screw = SCREWS[p["screw"]]
-    nut_flats = round(screw.nut_flats + 0.5 * p["hole_clearance"], 2)
-    nut_depth = round(screw.nut_height + 0.2, 2)
-    thickness = round(max(4.0, nut_depth + max(2.0, 2 * p["nozzle"]) + 0.4), 1)
-    pitch_d = 2 * gs.tooth.pitch_radius
     room = 2 * (0.5 * cup.bolts[2] - 0.5 * screw.head_diameter - 0.5)
     inside = round(wp.input.radius * 2 + 1.0, 2)
     outside = round(min(14.0, room), 2)
     if outside - inside < 4 * p["nozzle"]:
         outside = round(inside + 4 * p["nozzle"], 2)
-    return KitDims(cup.hub_diameter, thickness, nut_flats, nut_depth, round(0.42 * pitch_d, 1),
-                   round(max(4.0, 0.06 * pitch_d), 1), outside, inside, round(spacer_length, 3))
+    return KitDims(outside, inside, round(spacer_length, 3))
 
 
-def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts,
-                    flange_thickness: float) -> tuple[dict, float]:
+def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts) -> tuple[dict, float]:
     """Where each printed part sits in the assembly (see :class:`Placement3D`); the cup's bottom at z = 0.
 
     Returns the placements by part name, and the height of the wave generator's lowest point
@@ -363,8 +346,8 @@ def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts,
     The circular spline and the cam cover the tooth ring, z from the cup length L to L + width.
     The roller carrier is turned over (pegs down) with the bearings' mid-plane on the tooth
     ring's. The dual-disk hub is centred on the tooth ring (build_model refuses bearings wider
-    than the ring). The output flange is under the cup, the spacer on the cup's hub, up to the
-    wave generator's lowest point near the axis.
+    than the ring). The spacer stands on the cup's hub, up to the wave generator's lowest point
+    near the axis.
     """
     L, W = cup.length, gs["flexspline.width"]
     mid = L + 0.5 * W
@@ -380,7 +363,6 @@ def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts,
         "flexspline": Placement3D(False, 0.0),
         "circular_spline": Placement3D(False, L),
         "wave_generator": wg,
-        "output_flange": Placement3D(False, -flange_thickness),
         "spacer": Placement3D(False, cup.hub_thickness),
     }, bottom
 
@@ -406,8 +388,7 @@ def build_model(gs: GearSet, command: str = "") -> GearModel:
     cup = design.cup
     wp = design.wave_parts
     screw = SCREWS[gs.printing["screw"]]
-    flange_t = kit_dims(gs, cup, wp, 0.0).flange_thickness
-    places, bottom = part_placements(gs, cup, wp, flange_t)
+    places, bottom = part_placements(gs, cup, wp)
     kit = kit_dims(gs, cup, wp, bottom - cup.hub_thickness)
     warnings = design.warnings(cup, kit, cs.root_radius + rim)
     space = emitted_space(design) if design.conjugate else None

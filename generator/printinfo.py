@@ -30,7 +30,6 @@ ORIENTATION = {
     "flexspline": "standing on its bottom, open end up",
     "circular_spline": "flat",
     "wave_generator": "as generated (plate or cam down)",
-    "output_flange": "flat, nut traps down",
     "spacer": "upright",
     "housing": "web down, tube up",
     "motor_mount": "plate down (motor side on the bed), skirt up",

@@ -23,16 +23,17 @@ import pytest
 import generator.fileio as F
 from generator.cli import main
 from generator.config import load_config
-from generator.emit.scad import KIT_PARTS, LIBRARY_FILES, PARTS, emit
+from generator.emit.scad import KIT_PARTS, LIBRARY_FILES, PARTS, PREVIEW, emit, relocated
+from generator.layout import flat_file, part_file, scad_file
 from generator.model import build_model
 
-from openscad_util import needs_openscad
+from openscad_util import needs_openscad, render
 from cli_util import run_cli as run
 
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = str(ROOT / "examples" / "demo.toml")
 PAPER = str(ROOT / "examples" / "paper.toml")
-EXPECTED = {*(f"{p}.scad" for p in PARTS + KIT_PARTS), "assembly.scad", "gear_set_points.scad",
+EXPECTED = {*(scad_file(p) for p in PARTS + KIT_PARTS + ("assembly",)), "gear_set_points.scad",
             *(f"lib/{f}" for f in LIBRARY_FILES)}
 #: A change that rewrites most files (the data, every part that shows the width, ...).
 CHANGE = ["flexspline.width=12"]
@@ -61,7 +62,7 @@ def out(tmp_path, demo_models):
     """A folder hdgear wrote (the demo), with files a user and make added beside."""
     folder = tmp_path / "demo"
     emit(demo_models[0], folder, notify=pytest.fail)
-    (folder / "circular_spline.stl").write_bytes(b"solid x\nendsolid x\n")   # make's, not hdgear's
+    (folder / part_file("circular_spline", "stl")).write_bytes(b"solid x\nendsolid x\n")   # make's, not hdgear's
     (folder / ".stamp").write_bytes(b"")
     return folder
 
@@ -95,9 +96,9 @@ def test_unchanged_files_are_not_rewritten(out, demo_models, tmp_path):
     assert {k: v for k, v in after.items() if k != F.MANIFEST} == {k: v for k, v in before.items() if k != F.MANIFEST}
     emit(demo_models[1], out, notify=pytest.fail)
     changed = {k for k, v in snapshot(out).items() if before.get(k) != v} - {F.MANIFEST}
-    assert {"flexspline.scad", "circular_spline.scad"} <= changed
+    assert {scad_file("flexspline"), scad_file("circular_spline")} <= changed
     assert not any(k.startswith("lib/") for k in changed) and changed < EXPECTED
-    assert (out / "circular_spline.stl").read_bytes() == b"solid x\nendsolid x\n"
+    assert (out / part_file("circular_spline", "stl")).read_bytes() == b"solid x\nendsolid x\n"
 
 
 # --- folders it did not write ---------------------------------------------------------------------
@@ -176,13 +177,13 @@ def _width_line(path: Path) -> str:
 
 
 def test_a_hand_edit_is_kept_with_a_notice_and_force_moves_it_aside(capsys, out):
-    cs = out / "circular_spline.scad"
+    cs = out / scad_file("circular_spline")
     old_width = _width_line(cs)
     edited = _edit(cs, old_width, "width = 15;")
     # a TOML change: everything else follows it; the edited file stays, with one line saying so
     code, _, err = scad(capsys, out, "--set", CHANGE[0])
     assert code == 0 and cs.read_bytes() == edited
-    assert _width_line(out / "flexspline.scad").startswith("width = 12;")
+    assert _width_line(out / scad_file("flexspline")).startswith("width = 12;")
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"hdgear: notice: {cs}: edited by hand")
     assert "--force" in lines[0] and "circular_spline.edited.scad" in lines[0]
@@ -191,7 +192,7 @@ def test_a_hand_edit_is_kept_with_a_notice_and_force_moves_it_aside(capsys, out)
     assert code == 0 and cs.read_bytes() == edited and "edited by hand" in err
     # --force: regenerated, and the edit is where the line says
     code, _, err = scad(capsys, out, "--set", CHANGE[0], "--force")
-    backup = out / "circular_spline.edited.scad"
+    backup = cs.with_name("circular_spline.edited.scad")
     assert code == 0 and backup.read_bytes() == edited
     assert _width_line(cs).startswith("width = 12;")
     assert f"your version is now {backup}" in err and len(err.strip().splitlines()) == 1
@@ -199,28 +200,28 @@ def test_a_hand_edit_is_kept_with_a_notice_and_force_moves_it_aside(capsys, out)
     _edit(cs, "width = 12;", "width = 16;")
     code, _, err = scad(capsys, out, "--force")
     assert code == 0 and backup.read_bytes() == edited
-    assert "width = 16;" in (out / "circular_spline.edited-2.scad").read_text()
+    assert "width = 16;" in cs.with_name("circular_spline.edited-2.scad").read_text()
     m = json.loads((out / F.MANIFEST).read_text())
-    assert "circular_spline.edited.scad" not in m["files"]
+    assert not [f for f in m["files"] if "edited" in f]
 
 
 def test_a_garbage_file_in_the_folder_is_no_traceback(capsys, out):
     """Bytes that are not UTF-8 where a generated file was used to raise UnicodeDecodeError."""
     garbage = b"\xff\xfe\x00\x81 not a scad file"
-    (out / "spacer.scad").write_bytes(garbage)     # hdgear's file, overwritten by someone
+    (out / scad_file("spacer")).write_bytes(garbage)     # hdgear's file, overwritten by someone
     code, _, err = scad(capsys, out, "--set", CHANGE[0])
     assert code == 0 and "spacer.scad: edited by hand" in err and "Traceback" not in err
-    assert (out / "spacer.scad").read_bytes() == garbage
+    assert (out / scad_file("spacer")).read_bytes() == garbage
 
 
 def test_customizer_parameter_sets_survive_regeneration(capsys, out):
     sets = {"parameterSets": {"long": {"length": "80"}}, "fileFormatVersion": "1"}
-    (out / "spacer.json").write_text(json.dumps(sets, indent=4))
-    before = (out / "spacer.json").read_bytes(), (out / "spacer.json").stat().st_mtime_ns
+    (out / part_file("spacer", "json")).write_text(json.dumps(sets, indent=4))
+    before = (out / part_file("spacer", "json")).read_bytes(), (out / part_file("spacer", "json")).stat().st_mtime_ns
     for extra in (["--set", CHANGE[0]], ["--force"], []):
         code, _, err = scad(capsys, out, *extra)
         assert code == 0 and err == ""
-        assert ((out / "spacer.json").read_bytes(), (out / "spacer.json").stat().st_mtime_ns) == before
+        assert ((out / part_file("spacer", "json")).read_bytes(), (out / part_file("spacer", "json")).stat().st_mtime_ns) == before
 
 
 def test_files_no_longer_generated_are_removed_unless_edited(capsys, out):
@@ -236,12 +237,132 @@ def test_files_no_longer_generated_are_removed_unless_edited(capsys, out):
     assert {"old_part.scad", "old_edited.scad"}.isdisjoint(json.loads((out / F.MANIFEST).read_text())["files"])
 
 
+# --- a folder of the flat layout (every part's .scad at the top, before print/ and assembled/) ----------
+def flat_folder(folder: Path, model) -> None:
+    """What the hdgear before print/ and assembled/ wrote: every part's .scad at the top, its
+    use/include lines (lib/..., gear_set_points.scad, flexspline.scad) relative to the top, and
+    its manifest. Made from today's files by the inverse move."""
+    emit(model, folder, notify=pytest.fail)
+    names = PARTS + KIT_PARTS + PREVIEW
+    back = {scad_file(p): flat_file(p) for p in names}
+    moved = {**back, **{rel: rel for rel in EXPECTED if rel not in back}}
+    m = json.loads((folder / F.MANIFEST).read_text())
+    for new, old in back.items():
+        text = relocated((folder / new).read_bytes(), old_rel=new, new_rel=old, moved=moved)
+        (folder / old).write_bytes(text)
+        (folder / new).unlink()
+        del m["files"][new]
+        m["files"][old] = {"hash": F.content_hash(text), "by": "scad"}
+    for d in ("print", "assembled"):
+        (folder / d).rmdir()
+    (folder / F.MANIFEST).write_text(json.dumps(m))
+
+
+@pytest.fixture
+def flat(tmp_path, demo_models):
+    """A flat-layout demo folder with a hand edit, Customizer sets and an STL make rendered there."""
+    folder = tmp_path / "flat"
+    flat_folder(folder, demo_models[0])
+    _edit(folder / "circular_spline.scad", _width_line(folder / "circular_spline.scad"), "width = 15;")
+    (folder / "spacer.json").write_text('{"parameterSets": {"long": {"outside": "12"}}, "fileFormatVersion": "1"}')
+    (folder / "spacer.stl").write_bytes(b"solid x\nendsolid x\n")   # make's: the Makefile removes it
+    return folder
+
+
+@needs_openscad
+def test_the_flat_folder_is_what_the_flat_layout_rendered(tmp_path, flat):
+    """The fabricated flat folder is a working one: its edited part renders where it is."""
+    render(flat / "circular_spline.scad", tmp_path / "cs.stl")
+
+
+def test_a_flat_layout_folder_moves_into_print_and_assembled_keeping_the_edit(capsys, flat, tmp_path):
+    edited = (flat / "circular_spline.scad").read_bytes()
+    sets = (flat / "spacer.json").read_bytes()
+    code, _, err = scad(capsys, flat)
+    assert code == 0, err
+    cs = flat / scad_file("circular_spline")
+    lines = err.strip().splitlines()
+    assert lines == [
+        f"hdgear: notice: {flat / 'circular_spline.scad'}: edited by hand, in the folder's earlier layout: moved to "
+        f"{cs} (its use/include lines now point from there) and kept as it is, not regenerated; "
+        f"`hdgear scad {DEMO} --out {flat} --force` regenerates it and keeps your version as circular_spline.edited.scad",
+        f"hdgear: notice: {flat / 'spacer.json'}: moved to {flat / part_file('spacer', 'json')}, beside the part it "
+        f"belongs to"], lines
+    # the edit moved with only its use/include lines changed, to the same files seen from print/
+    old, new = edited.decode().splitlines(), cs.read_text().splitlines()
+    changed = [(a, b) for a, b in zip(old, new) if a != b]
+    assert len(old) == len(new) and _width_line(cs) == "width = 15;"
+    assert changed == [("include <gear_set_points.scad>  // the gear set's numbers, computed by hdgear",
+                        "include <../gear_set_points.scad>  // the gear set's numbers, computed by hdgear"),
+                       ("use <lib/circular_spline.scad>", "use <../lib/circular_spline.scad>")]
+    assert (flat / part_file("spacer", "json")).read_bytes() == sets and not (flat / "spacer.json").exists()
+    # nothing of the flat layout's .scad is left at the top; the manifest lists the new places only
+    top = sorted(p.name for p in flat.iterdir() if p.is_file() and not p.name.startswith("."))
+    assert top == ["gear_set_points.scad", "spacer.stl"]
+    assert set(json.loads((flat / F.MANIFEST).read_text())["files"]) == EXPECTED
+    # the moved edit is an edit like any other: kept on the next run, with the usual line
+    code, _, err = scad(capsys, flat)
+    assert code == 0 and cs.read_bytes() != edited and _width_line(cs).startswith("width = 15;")
+    assert err.strip().splitlines() == [ln for ln in err.strip().splitlines() if "edited by hand, so kept" in ln]
+    assert len(err.strip().splitlines()) == 1 and str(cs) in err
+
+
+@needs_openscad
+def test_the_moved_edit_renders_from_print(capsys, flat, tmp_path):
+    """What the user gets: OpenSCAD renders the moved file with the user's width."""
+    import trimesh
+    assert scad(capsys, flat)[0] == 0
+    render(flat / scad_file("circular_spline"), tmp_path / "cs.stl")
+    assert trimesh.load(tmp_path / "cs.stl").extents[2] == pytest.approx(15, abs=1e-3)
+
+
+def test_a_flat_layout_folder_with_force_keeps_the_edit_as_edited_scad(capsys, flat):
+    edited = (flat / "circular_spline.scad").read_bytes()
+    code, _, err = scad(capsys, flat, "--force")
+    cs = flat / scad_file("circular_spline")
+    backup = cs.with_name("circular_spline.edited.scad")
+    assert code == 0 and f"your version is now {backup}, and the file is regenerated as {cs}" in err
+    assert _width_line(cs) != _width_line(backup) == "width = 15;"
+    assert b"use <../lib/circular_spline.scad>" in backup.read_bytes() and backup.read_bytes() != edited
+    assert not (flat / "circular_spline.scad").exists()
+    assert "print/circular_spline.edited.scad" not in json.loads((flat / F.MANIFEST).read_text())["files"]
+
+
+def test_a_flat_layout_folder_with_a_file_in_the_way_changes_nothing(capsys, flat):
+    (flat / "print").mkdir()
+    (flat / scad_file("circular_spline")).write_text("// mine\n")
+    before = snapshot(flat)
+    line = one_line(*scad(capsys, flat)[::2])
+    assert f"{flat / scad_file('circular_spline')}: hdgear did not write this file" in line
+    assert snapshot(flat) == before
+
+
+@pytest.mark.parametrize("fail_at", [2, 13])
+def test_a_failure_while_upgrading_puts_the_flat_folder_back(capsys, flat, monkeypatch, fail_at):
+    before = snapshot(flat)
+    real, moves = os.replace, []
+
+    def flaky(src, dst, *a, **k):
+        if F.STAGING_PREFIX in str(src) and f"{os.sep}new{os.sep}" in str(src):
+            moves.append(dst)
+            if len(moves) == fail_at:
+                raise OSError(errno.ENOSPC, "No space left on device", str(dst))
+        return real(src, dst, *a, **k)
+
+    monkeypatch.setattr(F.os, "replace", flaky)
+    code, _, err = scad(capsys, flat)
+    monkeypatch.undo()
+    assert code == 2 and "No space left on device" in err and len(moves) == fail_at
+    assert {k: v if v == "dir" else v[0] for k, v in snapshot(flat).items()} == \
+           {k: v if v == "dir" else v[0] for k, v in before.items()}
+
+
 # --- all or nothing ------------------------------------------------------------------------------------
 def _foreign_spacer(out):
     m = json.loads((out / F.MANIFEST).read_text())
-    del m["files"]["spacer.scad"]                      # hdgear never wrote this spacer.scad
+    del m["files"][scad_file("spacer")]                # hdgear never wrote this spacer.scad
     (out / F.MANIFEST).write_text(json.dumps(m))
-    (out / "spacer.scad").write_bytes(b"\x00\xff garbage \x81")
+    (out / scad_file("spacer")).write_bytes(b"\x00\xff garbage \x81")
     return "spacer.scad: hdgear did not write this file"
 
 
@@ -252,9 +373,9 @@ def _lib_is_a_file(out):
 
 
 def _spacer_is_a_folder(out):
-    (out / "spacer.scad").unlink()
-    (out / "spacer.scad").mkdir()
-    (out / "spacer.scad" / "inside.txt").write_text("x")
+    (out / scad_file("spacer")).unlink()
+    (out / scad_file("spacer")).mkdir()
+    (out / scad_file("spacer") / "inside.txt").write_text("x")
     return "spacer.scad: a folder is in the way"
 
 
@@ -339,12 +460,12 @@ def test_a_run_killed_mid_commit_is_rolled_back_by_the_next(tmp_path, out):
     assert len(stale) == 1                                             # killed inside its commit
     changed = [k for k in before if before[k] != "dir" and mixed.get(k, ("",))[0] != before[k][0]]
     assert changed                                                     # some files were already new
-    (out / ".spacer.scad.abcd1234.tmp").write_bytes(b"half a file")    # write_atomic's, killed
+    (out / "print" / ".spacer.scad.abcd1234.tmp").write_bytes(b"half a file")   # write_atomic's, killed
     (out / ".notes.abcd1234.tmp").write_bytes(b"not ours")
     with F.OutputFolder(out, owner="scad"):                            # the next run, at its start
         pass
     now = snapshot(out)
-    assert not (out / ".spacer.scad.abcd1234.tmp").exists() and (out / ".notes.abcd1234.tmp").exists()
+    assert not (out / "print" / ".spacer.scad.abcd1234.tmp").exists() and (out / ".notes.abcd1234.tmp").exists()
     del now[".notes.abcd1234.tmp"]
     assert {k: v if v == "dir" else v[0] for k, v in now.items()} == \
            {k: v if v == "dir" else v[0] for k, v in before.items()}
@@ -359,7 +480,7 @@ def test_concurrent_runs_leave_a_consistent_folder(out):
     m = json.loads((out / F.MANIFEST).read_text())["files"]
     for rel, entry in m.items():
         assert F.content_hash((out / rel).read_bytes()) == entry["hash"], rel
-    assert _width_line(out / "flexspline.scad").split(";")[0] in ("width = 12", "width = 14")
+    assert _width_line(out / scad_file("flexspline")).split(";")[0] in ("width = 12", "width = 14")
 
 
 @pytest.mark.skipif(os.geteuid() != 0 or not shutil.which("mount"), reason="a real full disk needs a tmpfs (root)")
@@ -424,7 +545,7 @@ def test_report_refuses_a_folder_it_did_not_write(capsys, tmp_path):
 def test_report_and_scad_share_a_folder(capsys, out):
     assert run(capsys, "report", DEMO, "--out", str(out), "--phases", "2")[0] == 0
     m = json.loads((out / F.MANIFEST).read_text())["files"]
-    assert m["report.md"]["by"] == "report" and m["spacer.scad"]["by"] == "scad"
+    assert m["report.md"]["by"] == "report" and m[scad_file("spacer")]["by"] == "scad"
     code, _, err = scad(capsys, out, "--set", CHANGE[0])      # scad leaves the report's files alone
     assert code == 0 and err == "" and (out / "report.md").exists()
     assert "report.md" in json.loads((out / F.MANIFEST).read_text())["files"]
@@ -441,15 +562,15 @@ def test_make_applies_a_customizer_parameter_set(tmp_path):
         return subprocess.run(["make", "--no-print-directory", f"OUT={out}", *args], cwd=ROOT, env=env,
                               capture_output=True, text=True, timeout=600)
 
-    stl = out / "spacer.stl"
+    stl = out / part_file("spacer", "stl")
     r = make(str(stl))
     assert r.returncode == 0, r.stderr
-    default = float(next(ln for ln in (out / "spacer.scad").read_text().splitlines()
+    default = float(next(ln for ln in (out / scad_file("spacer")).read_text().splitlines()
                          if ln.startswith("outside = ")).split("=")[1].split(";")[0])
     assert trimesh.load(stl).extents[0] == pytest.approx(default, abs=0.02)
     # the file OpenSCAD 2021.01's Customizer saves beside spacer.scad (the outside diameter is free;
     # the length is held by an assert to what the cup and the wave generator need)
-    (out / "spacer.json").write_text(json.dumps(
+    (out / part_file("spacer", "json")).write_text(json.dumps(
         {"parameterSets": {"wide spacer": {"outside": "12"}}, "fileFormatVersion": "1"}, indent=4))
     r = make("PARAMS=wide spacer", str(stl))
     assert r.returncode == 0, r.stderr
@@ -461,7 +582,7 @@ def test_make_applies_a_customizer_parameter_set(tmp_path):
     r = make(str(stl))                                                           # back to the defaults
     assert r.returncode == 0 and trimesh.load(stl).extents[0] == pytest.approx(default, abs=0.02)
     # a regeneration (the TOML changed) keeps the parameter set file
-    saved = (out / "spacer.json").read_bytes()
+    saved = (out / part_file("spacer", "json")).read_bytes()
     r = make(f"CONFIG={DEMO}", "scad", "-W", DEMO)
     assert r.returncode == 0, r.stderr
-    assert (out / "spacer.json").read_bytes() == saved
+    assert (out / part_file("spacer", "json")).read_bytes() == saved

@@ -511,31 +511,7 @@ def test_bad_input_stops_with_message(tmp_path, lib, body, message):
 
 
 # ------------------------------------------------------------------------------------------
-# the printed kit's small parts: output flange (flexspline.scad) and spacer (wave_generator.scad)
-
-
-def test_output_flange_volume_and_nut_traps(tmp_path):
-    fn, D, T, holes, bore, flat, traps, pointer = 48, 35.0, 5.0, (6, 3.4, 22.5), 5.15, 2.075, (5.7, 2.6), (42.0, 6.0)
-    mesh, dt, _ = export(tmp_path, FLEX, f"hd_flexspline_output_flange({D}, {T}, [{holes[0]}, {holes[1]}, {holes[2]}], "
-                         f"{bore}, bore_flat = {flat}, nut_traps = [{traps[0]}, {traps[1]}], "
-                         f"pointer = [{pointer[0]}, {pointer[1]}], $fn = {fn});", "flange")
-    check_closed(mesh, genus=1 + holes[0])
-    check_flat_faces(mesh, up=(T,), down=(0.0, traps[1]))   # the nut traps' ceilings face the bed
-    disk = Polygon(circle(D / 2, fn))
-    tab = MultiPoint([tuple(p) for p in np.concatenate([circle(pointer[1] / 2, fn),
-                                                        circle(pointer[1] / 2, fn, (pointer[0] - pointer[1] / 2, 0))])]).convex_hull
-    body = disk.union(tab).difference(d_bore(bore, flat, fn))
-    with_traps = body
-    for i in range(holes[0]):
-        a = 2 * math.pi * i / holes[0]
-        c = (holes[2] / 2 * math.cos(a), holes[2] / 2 * math.sin(a))
-        body = body.difference(Polygon(circle(holes[1] / 2, fn, c)))
-        hexagon = Polygon([(c[0] + traps[0] / math.sqrt(3) * math.cos(a + math.radians(30 + 60 * k)),
-                            c[1] + traps[0] / math.sqrt(3) * math.sin(a + math.radians(30 + 60 * k))) for k in range(6)])
-        with_traps = with_traps.difference(Polygon(circle(holes[1] / 2, fn, c))).difference(hexagon)
-    ref = traps[1] * with_traps.area + (T - traps[1]) * body.area
-    assert rel(mesh.volume, ref) < 1e-5, (mesh.volume, ref)
-    print(f"\nflexspline_output_flange: {dt:.2f} s, {len(mesh.faces)} facets")
+# the printed kit's small parts: the spacer (wave_generator.scad)
 
 
 @pytest.mark.parametrize("chamfer", [0.0, 0.4])
@@ -557,10 +533,6 @@ def test_wave_generator_spacer(tmp_path, chamfer):
 KIT_BAD = [
     (FLEX, "hd_flexspline_cup(" + OUT_SMALL + ", 19, 6, 20, 1, 1.2, 16, 3, 5, bolt_holes = [3, 100]);",
      "do not fit in the hub, whose ring between the bore and the hub edge is only 5.5 mm wide"),
-    (FLEX, "hd_flexspline_output_flange(20, 5, [6, 3.4, 22.5], 5);", "must lie inside the flange"),
-    (FLEX, "hd_flexspline_output_flange(35, 5, [6, 3.4, 22.5], 5, nut_traps = [5.7, 6]);", "nut_traps must be undef"),
-    (FLEX, "hd_flexspline_output_flange(35, 5, [6, 3.4, 22.5], 5, hex = 5);", "hex must be undef"),
-    (FLEX, "hd_flexspline_output_flange(35, 5, [12, 6.5, 22.5], 5);", "overlap"),
     (WAVE, "hd_wave_generator_spacer(6, 8, 10);", "outside must be a number > inside"),
     (WAVE, "hd_wave_generator_spacer(14, 6, 10, chamfer = 5);", "chamfer must be"),
     (WAVE, "hd_wave_generator_rollers([[30, 0], [-30, 0]], 22, 7, 8, 4, 12, 0, hex = 5, bore_flat = 1);",

@@ -25,7 +25,7 @@ TEMPLATES = ROOT / "templates"
 LIBRARY = ROOT / "scad"
 
 #: Generated parts (rendered to STL) and preview-only files.
-PARTS = ("flexspline_assembled", "flexspline", "circular_spline", "wave_generator", "output_flange", "spacer")
+PARTS = ("flexspline_assembled", "flexspline", "circular_spline", "wave_generator", "spacer")
 #: The gearbox around the gears (generator/kit.py, scad/housing.scad).
 KIT_PARTS = ("housing", "motor_mount", "output_hub", "bearing_spacer",
              "coupon_bearing", "coupon_bore", "coupon_screw", "coupon_teeth")
