@@ -34,9 +34,10 @@ sys.path.insert(0, str(ROOT))
 
 from generator.config import load_config  # noqa: E402
 from generator.emit.scad import KIT_PARTS, PARTS, emit  # noqa: E402
+from generator.layout import part_file, scad_file  # noqa: E402
 from generator.model import build_model  # noqa: E402
 
-PRINTED = ("flexspline", "circular_spline", "wave_generator", "output_flange", "spacer") + KIT_PARTS
+PRINTED = ("flexspline", "circular_spline", "wave_generator", "spacer") + KIT_PARTS
 TARGET_RATIO = 2.0
 WAVE_TYPES = ("four-roller", "two-roller", "dual-disk", "cosine-cam", "elliptical")
 EXTRA = {"dual-disk": ["flexspline.width=21"]}
@@ -84,7 +85,7 @@ def part_rows(openscad: str, config: str, sets: list[str], parts: tuple[str, ...
     with tempfile.TemporaryDirectory() as tmp:
         emit(build_model(load_config(config, sets)), tmp)
         for part in parts:
-            src, stl = Path(tmp) / f"{part}.scad", Path(tmp) / f"{part}.stl"
+            src, stl = Path(tmp) / scad_file(part), Path(tmp) / part_file(part, "stl")
             dt, facets = export(openscad, src, stl, runs)
             name = f"{part}{label}.stl"
             if facets.startswith("FAILED"):

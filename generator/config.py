@@ -211,7 +211,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
                              doc="taken off a bearing's bore for the printed peg or journal it sits on "
                                  "(printed pegs come out a little fat: 0.05 mm is a firm push fit)"),
         "screw": Field(str, "M3", lambda v: v in SCREW_NAMES, ", ".join(SCREW_NAMES),
-                       doc="screws for the output flange and the mounting holes"),
+                       doc="the kit's screws: the flexspline to the output hub, the circular spline and the housing"),
         "build_x": Field(float, 220.0, _num(10, 2000, False, False, "mm"), doc="build volume"),
         "build_y": Field(float, 220.0, _num(10, 2000, False, False, "mm"), doc="build volume"),
         "build_z": Field(float, 250.0, _num(10, 2000, False, False, "mm"), doc="build volume"),

@@ -25,8 +25,10 @@ def hashes(overrides=()) -> dict:
         gs = load_config(root / "examples" / f"{ex}.toml", list(overrides))
         with tempfile.TemporaryDirectory() as d:
             emit(build_model(gs, f"hdgear scad examples/{ex}.toml --out out"), pathlib.Path(d) / "out")
-            for f in sorted(pathlib.Path(d, "out").glob("*.scad")):
-                out[f"{ex}/{f.name}"] = hashlib.sha256(f.read_bytes()).hexdigest()
+            top = pathlib.Path(d, "out")
+            for f in sorted(top.rglob("*.scad")):   # the generated files (print/, assembled/, the data)
+                if f.parent.name != "lib":
+                    out[f"{ex}/{f.relative_to(top).as_posix()}"] = hashlib.sha256(f.read_bytes()).hexdigest()
     return out
 
 

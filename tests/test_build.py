@@ -19,12 +19,13 @@ import numpy as np
 import pytest
 
 from generator.config import load_config
-from generator.emit.scad import KIT_PARTS, PARTS, emit, render_files
+from generator.emit.scad import KIT_PARTS, PARTS, PREVIEW, emit, render_files
+from generator.layout import ASSEMBLED_PARTS, part_file, scad_file
 from generator.model import build_model
 from generator.outline import tooth_ring
 from generator.placement import ToothPlacer
 from mesh_util import solid
-from openscad_util import OPENSCAD, needs_openscad, render
+from openscad_util import OPENSCAD, needs_openscad, render, run
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = sorted((ROOT / "examples").glob("*.toml"))
@@ -42,23 +43,38 @@ def built(request, tmp_path_factory):
     stl = {}
     if OPENSCAD:
         for part in PARTS:
-            render(out / f"{part}.scad", out / f"{part}.stl")
-            stl[part] = trimesh.load(out / f"{part}.stl")
+            render(out / scad_file(part), out / part_file(part, "stl"))
+            stl[part] = trimesh.load(out / part_file(part, "stl"))
     return gs, model, out, stl
 
 
+USE = re.compile(r"^\s*(?:use|include)\s*<([^>]+)>", re.M)
+
+
 def test_output_folder_layout(built):
+    """Printable parts in print/, the assembled state apart in assembled/; every use/include
+    line of every generated file names a file that is there, seen from the file's own folder."""
     gs, model, out, _ = built
     names = {p.relative_to(out).as_posix() for p in out.rglob("*.scad")}
-    assert {f"{p}.scad" for p in PARTS} <= names and "assembly.scad" in names
+    printable = set(PARTS + KIT_PARTS) - set(ASSEMBLED_PARTS)
+    assert {n for n in names if n.startswith("print/")} == {f"print/{p}.scad" for p in printable}
+    assert {n for n in names if n.startswith("assembled/")} == {"assembled/flexspline_assembled.scad",
+                                                                "assembled/assembly.scad"}
+    assert set(ASSEMBLED_PARTS) == {"flexspline_assembled", *PREVIEW}
     assert {"lib/tooth_ring.scad", "lib/circular_spline.scad", "lib/involute.scad"} <= names
+    assert {n for n in names if "/" not in n and not n.startswith("probe_")} == {"gear_set_points.scad"}
+    for n in names:
+        targets = USE.findall((out / n).read_text())
+        assert targets or n.startswith("lib/") or n == "gear_set_points.scad", n   # every part uses the library
+        for target in targets:
+            assert (out / n).parent.joinpath(target).resolve().is_file(), (n, target)
     for p in PARTS:
-        head = (out / f"{p}.scad").read_text().splitlines()[:3]
+        head = (out / scad_file(p)).read_text().splitlines()[:3]
         # Names the gear set, the generator's version and the command that regenerates it.
         assert gs.name in head[0] and "hdgear" in head[1] and head[2].lstrip("/ ").startswith("hdgear scad")
     # The parameters a person edits come first, the point lists live in the data file.
-    text = (out / "flexspline_assembled.scad").read_text()
-    assert text.index("wave_generator_angle = 0;") < text.index("include <gear_set_points.scad>")
+    text = (out / scad_file("flexspline_assembled")).read_text()
+    assert text.index("wave_generator_angle = 0;") < text.index("include <../gear_set_points.scad>")
     assert "/* [Motion] */" in text and "// [0:0.5:360]" in text
     assert max(len(ln) for ln in text.splitlines()) < 140
 
@@ -93,7 +109,7 @@ def test_extruded_parts_volume_is_area_times_height(built):
     # Circular spline: its own 2D profile (exported by OpenSCAD, area by shapely) times the width.
     shapely = pytest.importorskip("shapely")
     svg = out / "circular_spline_profile.svg"
-    render(out / "circular_spline.scad", svg, "profile_2d=true")
+    render(out / scad_file("circular_spline"), svg, "profile_2d=true")
     area = svg_area(svg, shapely)
     assert stl["circular_spline"].volume == pytest.approx(area * width, rel=1e-4)
 
@@ -173,8 +189,8 @@ def test_interference_shows_as_overlap_volume(tmp_path):
     emit(build_model(gs), tmp_path)
     meshes = {}
     for part in ("flexspline_assembled", "circular_spline"):
-        render(tmp_path / f"{part}.scad", tmp_path / f"{part}.stl")
-        meshes[part] = solid(trimesh.load(tmp_path / f"{part}.stl"))
+        render(tmp_path / scad_file(part), tmp_path / part_file(part, "stl"))
+        meshes[part] = solid(trimesh.load(tmp_path / part_file(part, "stl")))
     both = meshes["flexspline_assembled"] ^ meshes["circular_spline"]
     vol = both.volume()
     print(f"radial-rule x2: overlap {vol:.4f} mm^3")
@@ -190,7 +206,7 @@ def test_interference_shows_as_overlap_volume(tmp_path):
 def test_render_files_is_pure_and_complete(built):
     gs, model, out, _ = built
     files = render_files(model)
-    assert set(files) == {"gear_set_points.scad", *(f"{p}.scad" for p in PARTS + KIT_PARTS), "assembly.scad"}
+    assert set(files) == {"gear_set_points.scad", *(scad_file(p) for p in PARTS + KIT_PARTS + PREVIEW)}
     assert files == render_files(model)  # deterministic
 
 
@@ -220,7 +236,7 @@ def test_output_folder_renders_anywhere(built, tmp_path):
     _, _, out, _ = built
     moved = tmp_path / "copy"
     shutil.copytree(out, moved, ignore=shutil.ignore_patterns("*.stl", "*.svg", "probe_*"))
-    render(moved / "flexspline_assembled.scad", tmp_path / "moved.stl", "wave_generator_angle=90")
+    render(moved / scad_file("flexspline_assembled"), tmp_path / "moved.stl", "wave_generator_angle=90")
 
 
 @needs_openscad
@@ -239,3 +255,20 @@ def test_render_script_is_atomic_and_shows_the_log(tmp_path):
     r = subprocess.run([script, OPENSCAD, str(warn), str(out)], capture_output=True, text=True)
     assert r.returncode != 0 and "warned" in r.stderr and "undefined_variable" in r.stderr
     assert not out.exists() and not list(tmp_path.glob(".*tmp*"))
+
+
+@needs_openscad
+def test_the_cup_checks_its_bolts_against_the_output_hub(built, tmp_path):
+    """flexspline.scad reads output_hub.scad's hub bolts (`use`): an edit of one alone stops the cup."""
+    _, model, out, _ = built
+    copy = tmp_path / "copy"
+    shutil.copytree(out, copy, ignore=shutil.ignore_patterns("*.stl", "*.svg", "probe_*"))
+    render(copy / scad_file("flexspline"), tmp_path / "ok.csg")
+    hub = copy / scad_file("output_hub")
+    n = model.cup.bolts[0]
+    text = hub.read_text()
+    assert f"\nhub_count = {n};" in text
+    hub.write_text(text.replace(f"\nhub_count = {n};", f"\nhub_count = {n - 1};", 1))
+    code, log, _ = run(copy / scad_file("flexspline"), tmp_path / "bad.csg")
+    assert "ERROR: Assertion" in log and f"output_hub.scad has {n - 1} on" in log, log[-800:]
+    assert f"set hub_count = {n}" in log

@@ -45,6 +45,7 @@ from generator.bearings import BEARINGS, bearing
 from generator.config import ConfigError, load_config
 from generator.emit.scad import emit
 from generator.hardware import disk_circle, inner_wall_point, wrap_for_disk
+from generator.layout import part_file, scad_file
 from generator.model import build_model
 from generator.wave import WAVE_TYPES
 from mesh_util import cylinder, polygons, solid
@@ -52,7 +53,7 @@ from openscad_util import OPENSCAD, needs_openscad, render
 
 ROOT = Path(__file__).resolve().parents[1]
 DEMO = ROOT / "examples" / "demo.toml"
-PRINTED = ("flexspline", "circular_spline", "wave_generator", "output_flange", "spacer")
+PRINTED = ("flexspline", "circular_spline", "wave_generator", "spacer")
 
 
 #: The dual-disk's two 6814 bearings (10 mm each, 1 mm apart) need a 21 mm tooth ring.
@@ -92,7 +93,7 @@ def test_tooth_backlash_sets_the_circular_spline_fields(tmp_path):
     paper = load_config(ROOT / "examples" / "paper.toml")
     assert paper["printing.tooth_backlash"] is None and paper["circular_spline.backlash"] == 0.0
     emit(build_model(gs), tmp_path)
-    assert re.search(r"^backlash = 0\.2;", (tmp_path / "circular_spline.scad").read_text(), re.M)
+    assert re.search(r"^backlash = 0\.2;", (tmp_path / scad_file("circular_spline")).read_text(), re.M)
 
 
 # ------------------------------------------------------------------------------------------
@@ -242,7 +243,7 @@ def test_materials_table_is_sourced():
 
 
 ONLY = {p: [f"show_{q}=false" for q in ("circular_spline", "flexspline", "wave_generator", "bearings",
-                                         "output_flange", "spacer", "kit") if q != p]
+                                         "spacer", "kit") if q != p]
         for p in ("flexspline", "wave_generator")}
 
 
@@ -258,20 +259,17 @@ def kits(tmp_path_factory):
         model = build_model(gs)
         d = tmp_path_factory.mktemp(kind)
         emit(model, d)
-        # the cup and the output flange do not depend on the wave generator: render them once
+        # the cup does not depend on the wave generator: render it once
         parts = PRINTED if kind == WAVE_TYPES[0] or kind in WIDER else ("circular_spline", "wave_generator", "spacer")
-        jobs += [(kind, p, d / f"{p}.scad", d / f"{p}.stl", ()) for p in parts]
-        jobs.append((kind, "loft", d / "assembly.scad", d / "loft.stl", tuple(ONLY["flexspline"])))
+        jobs += [(kind, p, d / scad_file(p), d / part_file(p, "stl"), ()) for p in parts]
+        jobs.append((kind, "loft", d / scad_file("assembly"), d / "loft.stl", tuple(ONLY["flexspline"])))
         out[kind] = {"model": model, "dir": d, "stl": {}}
     with ThreadPoolExecutor(max_workers=2) as pool:
         list(pool.map(lambda j: render(j[2], j[3], *j[4]), jobs))
     for kind, part, _, stl, _ in jobs:
         out[kind]["stl"][part] = trimesh.load(stl)
     for kind in WAVE_TYPES[1:]:
-        for p in ("flexspline", "output_flange"):
-            if p in out[kind]["stl"]:
-                continue
-            out[kind]["stl"][p] = out[WAVE_TYPES[0]]["stl"][p]
+        out[kind]["stl"].setdefault("flexspline", out[WAVE_TYPES[0]]["stl"]["flexspline"])
     return out
 
 
@@ -371,10 +369,9 @@ def test_teeth_are_printable():
 
 
 PAIRS = [("loft", "circular_spline"), ("loft", "wave_generator"), ("loft", "spacer"), ("loft", "bearings"),
-         ("flexspline", "output_flange"), ("flexspline", "spacer"), ("circular_spline", "wave_generator"),
-         ("circular_spline", "bearings"), ("circular_spline", "spacer"), ("circular_spline", "output_flange"),
-         ("wave_generator", "spacer"), ("wave_generator", "bearings"), ("wave_generator", "output_flange"),
-         ("spacer", "output_flange"), ("spacer", "bearings"), ("output_flange", "bearings")]
+         ("flexspline", "spacer"), ("circular_spline", "wave_generator"),
+         ("circular_spline", "bearings"), ("circular_spline", "spacer"),
+         ("wave_generator", "spacer"), ("wave_generator", "bearings"), ("spacer", "bearings")]
 
 
 #: The bearings touch the flexspline's wall by design; the meshes (the wall a polygon of 400
@@ -409,7 +406,7 @@ def test_assembled_parts_do_not_overlap(kits, kind):
     model = k["model"]
     P = model.placements
     sol = {"loft": solid(k["stl"]["loft"]), "flexspline": solid(k["stl"]["flexspline"])}
-    for part in ("circular_spline", "wave_generator", "output_flange", "spacer"):
+    for part in ("circular_spline", "wave_generator", "spacer"):
         sol[part] = solid(k["stl"][part], P[part].matrix())
     sol["bearings"] = bearing_solids(model, P["wave_generator"], TOUCH)
     print()
@@ -432,11 +429,11 @@ def test_assembled_parts_do_not_overlap(kits, kind):
 @pytest.mark.parametrize("phase", [17.3, 131.0])
 def test_assembled_parts_do_not_overlap_as_the_wave_generator_turns(kits, tmp_path, phase):
     """The same at other wave generator angles: the loft re-rendered there, the wave generator and its
-    bearings turned by the angle, the flexspline (and its output flange) back by angle / ratio."""
+    bearings turned by the angle, the flexspline back by angle / ratio."""
     k = kits["four-roller"]
     model = k["model"]
     P = model.placements
-    render(k["dir"] / "assembly.scad", tmp_path / "loft.stl", f"wave_generator_angle={phase}", *ONLY["flexspline"])
+    render(k["dir"] / scad_file("assembly"), tmp_path / "loft.stl", f"wave_generator_angle={phase}", *ONLY["flexspline"])
     import trimesh
     loft = solid(trimesh.load(tmp_path / "loft.stl"))
 
@@ -459,7 +456,7 @@ def test_assembled_parts_do_not_overlap_as_the_wave_generator_turns(kits, tmp_pa
 def test_assembly_scad_places_the_wave_generator_like_the_model(kits, tmp_path):
     """assembly.scad and the overlap check use the same placements: the rendered bounds agree."""
     k = kits["four-roller"]
-    render(k["dir"] / "assembly.scad", tmp_path / "wg.stl", *ONLY["wave_generator"])
+    render(k["dir"] / scad_file("assembly"), tmp_path / "wg.stl", *ONLY["wave_generator"])
     import trimesh
     placed = trimesh.load(tmp_path / "wg.stl")
     mine = k["stl"]["wave_generator"].copy()
@@ -486,8 +483,10 @@ def test_bill_of_materials():
     assert kinds["ball bearing 608"]["qty"] == 4
     # the housing kit (tests/test_kit.py): the hub screws reach through the output hub's journal
     assert kinds["socket head cap screw M3 x 25"]["qty"] == 6 and kinds["hex nut M3"]["qty"] == 6
-    # output_flange -> the kit's 4 parts and 4 fit coupons
-    assert sum(r["kind"] == "print" for r in rows) == len(PRINTED) - 1 + 4 + 4
+    # the gear set's parts, the kit's 4 parts and 4 fit coupons, each with its STL in print/
+    assert sum(r["kind"] == "print" for r in rows) == len(PRINTED) + 4 + 4
+    assert all(r["file"] == part_file(Path(r["file"]).stem, "stl") and r["file"].startswith("print/")
+               for r in rows if r["kind"] == "print")
     assert bom_markdown(rows).count("\n") == len(rows) + 1
     rows = bom(build_model(demo("dual-disk")))
     assert {r["item"]: r["qty"] for r in rows}["ball bearing 6814"] == 2
@@ -503,7 +502,7 @@ def test_animated_gif_and_exploded_view(kits, tmp_path):
     from PIL import Image
 
     from generator.animate import exploded_view, make_gif
-    scad = kits["four-roller"]["dir"] / "assembly.scad"
+    scad = kits["four-roller"]["dir"] / scad_file("assembly")
     gif = make_gif(scad, tmp_path / "a.gif", frames=3, size=(160, 120), jobs=2)
     im = Image.open(gif)
     assert im.format == "GIF" and im.n_frames == 3 and im.size == (160, 120)

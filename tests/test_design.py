@@ -20,6 +20,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from generator.cli import main
 from generator.emit.scad import KIT_PARTS, PARTS, PREVIEW
+from generator.layout import scad_file
 from openscad_util import needs_openscad, problems, run
 from cli_util import run_cli as cli
 
@@ -52,7 +53,7 @@ def evaluate_all(folder: Path, tmp_path: Path) -> dict[str, list[str]]:
     """OpenSCAD evaluates every generated file (CSG export: every assert runs); its problem lines."""
     bad = {}
     for name in SCAD_FILES:
-        code, text, _ = run(folder / f"{name}.scad", tmp_path / f"{name}.csg")
+        code, text, _ = run(folder / scad_file(name), tmp_path / f"{name}.csg")
         if code != 0 or problems(text):
             bad[name] = problems(text) or [text[-300:]]
     return bad
@@ -158,19 +159,19 @@ def test_a_hand_edited_data_file_stops_every_part(capsys, tmp_path):
     text = data.read_text()
     assert re.search(r"^hd_data_counts = \[100, 102, 801, \d+\];$", text, re.M)
     data.write_text(text.replace("hd_circ_teeth = 102;", "hd_circ_teeth = 104;"))
-    readers = [n for n in SCAD_FILES if "gear_set_points.scad" in (folder / f"{n}.scad").read_text()]
+    readers = [n for n in SCAD_FILES if "gear_set_points.scad" in (folder / scad_file(n)).read_text()]
     # The parts drawn from the data file; the others are plain numbers of their own (kit parts, spacer).
-    assert set(readers) == set(SCAD_FILES) - {"output_flange", "spacer", "housing", "motor_mount", "output_hub",
+    assert set(readers) == set(SCAD_FILES) - {"spacer", "housing", "motor_mount", "output_hub",
                                               "bearing_spacer", "coupon_bearing", "coupon_bore", "coupon_screw"}
     for name in readers:
-        code, log, _ = run(folder / f"{name}.scad", tmp_path / f"{name}.csg")
+        code, log, _ = run(folder / scad_file(name), tmp_path / f"{name}.csg")
         assert "gear_set_points.scad does not match this file" in log and "regenerate both with: hdgear scad" in log, \
             (name, log[-500:])
     # The data of another gear set (a different check value) is refused the same way.
     other = tmp_path / "other"
     assert cli(capsys, "scad", DEMO, "--out", str(other), *sets("wave_generator.max_deformation=0.9"))[0] == 0
     shutil.copy(other / "gear_set_points.scad", data)
-    code, log, _ = run(folder / "flexspline_assembled.scad", tmp_path / "x.csg")
+    code, log, _ = run(folder / scad_file("flexspline_assembled"), tmp_path / "x.csg")
     assert "gear_set_points.scad does not match this file" in log
 
 
@@ -281,14 +282,15 @@ def test_rendered_profiles_keep_the_backlash(capsys, tmp_path):
 
     folder = tmp_path / "out"
     assert cli(capsys, "scad", PAPER, "--out", str(folder), *sets(*overrides))[0] == 0
-    part = (folder / "circular_spline.scad").read_text()
+    part = (folder / scad_file("circular_spline")).read_text()
     args = {k: re.search(rf"^{k} = ([^;]+);", part, re.M).group(1)
             for k in ("backlash", "clearance", "rim_width", "flank_steps")}
     turn = 360.0 * int(state.space[i]) / gs.z2       # the tooth's space, turned onto +x
     r0 = round(cs.pitch_radius, 3)                    # ... and moved to the origin
     window = 8 * gs.module
     flex = -phase / gs.ratio
-    common = (f"include <gear_set_points.scad>\nuse <lib/circular_spline.scad>\nuse <flexspline_assembled.scad>\n"
+    common = (f"include <gear_set_points.scad>\nuse <lib/circular_spline.scad>\n"
+              f"use <{scad_file('flexspline_assembled')}>\n"
               f"module moved() intersection() {{ square({window}, center = true); "
               f"translate([{-r0}, 0]) rotate({-turn!r}) children(); }}\n")
     probes = {

@@ -27,6 +27,7 @@ from generator.bom import bom
 from generator.config import load_config
 from generator.emit.scad import emit
 from generator.kit import LEDGE, NEMA17, housing_kit
+from generator.layout import part_file, scad_file
 from generator.model import build_model
 from generator.printinfo import stl_volume
 from mesh_util import cylinder, solid
@@ -37,7 +38,7 @@ DEMO = ROOT / "examples" / "demo.toml"
 KIT = ("housing", "motor_mount", "output_hub", "bearing_spacer")
 COUPONS = ("coupon_bearing", "coupon_bore", "coupon_screw", "coupon_teeth")
 PRUSA = shutil.which("prusa-slicer")
-ONLY_FLEX = [f"show_{q}=false" for q in ("circular_spline", "wave_generator", "bearings", "output_flange", "spacer", "kit")]
+ONLY_FLEX = [f"show_{q}=false" for q in ("circular_spline", "wave_generator", "bearings", "spacer", "kit")]
 
 
 @pytest.fixture(scope="module")
@@ -48,8 +49,9 @@ def kit(tmp_path_factory):
     model = build_model(load_config(DEMO))
     d = tmp_path_factory.mktemp("kit")
     emit(model, d)
-    jobs = [(d / f"{p}.scad", d / f"{p}.stl", ()) for p in KIT + COUPONS + ("circular_spline", "wave_generator", "spacer")]
-    jobs.append((d / "assembly.scad", d / "loft.stl", tuple(ONLY_FLEX)))
+    jobs = [(d / scad_file(p), d / part_file(p, "stl"), ())
+            for p in KIT + COUPONS + ("circular_spline", "wave_generator", "spacer")]
+    jobs.append((d / scad_file("assembly"), d / "loft.stl", tuple(ONLY_FLEX)))
     with ThreadPoolExecutor(max_workers=2) as pool:
         secs = list(pool.map(lambda j: render(j[0], j[1], *j[2])[1], jobs))
     meshes = {Path(j[1]).stem: trimesh.load(j[1]) for j in jobs}
@@ -72,7 +74,7 @@ def test_kit_parts_are_printable(kit):
         bottom = np.all(np.abs(v[:, :, 2]) < 1e-6, axis=1) & (mesh.face_normals[:, 2] < -0.999)
         assert mesh.area_faces[bottom].sum() > 0.5 * (hi[0] - lo[0]) * 2, part      # stands on a flat face
         # our own STL volume (signed tetrahedra) against trimesh's
-        assert stl_volume(kit["dir"] / f"{part}.stl") == pytest.approx(mesh.volume, rel=1e-6)
+        assert stl_volume(kit["dir"] / part_file(part, "stl")) == pytest.approx(mesh.volume, rel=1e-6)
         if part == "coupon_teeth":   # teeth are features, not walls (test_demo.test_teeth_are_printable)
             continue
         w, where = thinnest_wall(mesh, kit["model"], part)
@@ -224,7 +226,7 @@ def test_bill_of_materials_lists_the_kit(kit):
     rows = bom(kit["model"], kit["dir"])
     printed = {r["file"]: r for r in rows if r["kind"] == "print"}
     for part in KIT:
-        r = printed[f"{part}.stl"]
+        r = printed[part_file(part, "stl")]
         assert r["mass_g"] == pytest.approx(kit["mesh"][part].volume / 1000 * 1.27, abs=0.051)
     items = {r["item"]: r["qty"] for r in rows}
     hk = kit["hk"]
@@ -251,7 +253,7 @@ def test_hand_crank_base(tmp_path):
     assert hk.input_bearing.name == "608" and hk.motor_holes == (0.0, 0.0)
     assert hk.pilot == pytest.approx(22 + model.gear_set["printing.bearing_fit"])
     emit(model, tmp_path)
-    render(tmp_path / "motor_mount.scad", tmp_path / "base.stl")
+    render(tmp_path / scad_file("motor_mount"), tmp_path / "base.stl")
     mesh = trimesh.load(tmp_path / "base.stl")
     assert mesh.is_watertight and mesh.bounds[1][2] == pytest.approx(hk.plate + hk.plate_z - hk.z_cs_top + hk.skirt_grip)
     items = {r["item"] for r in bom(model, tmp_path)}
@@ -270,7 +272,7 @@ def test_kit_parts_slice_without_a_warning(kit, tmp_path):
     def slice_(part):
         out = tmp_path / f"{part}.gcode"
         inis = [str(ROOT / "profiles" / "rigid.ini")] + ([str(coarse)] if part in ("housing", "motor_mount") else [])
-        proc = subprocess.run(["bash", str(ROOT / "scripts" / "slice.sh"), str(kit["dir"] / f"{part}.stl"), str(out),
+        proc = subprocess.run(["bash", str(ROOT / "scripts" / "slice.sh"), str(kit["dir"] / part_file(part, "stl")), str(out),
                                *inis], capture_output=True, text=True, timeout=600)
         return part, proc, out
     with ThreadPoolExecutor(max_workers=2) as pool:
@@ -330,11 +332,11 @@ def test_kit_fits_every_wave_generator(kind, tmp_path):
     emit(model, tmp_path)
     parts = ("housing", "motor_mount", "wave_generator", "circular_spline")
     with ThreadPoolExecutor(max_workers=2) as pool:
-        list(pool.map(lambda p: render(tmp_path / f"{p}.scad", tmp_path / f"{p}.stl"), parts))
+        list(pool.map(lambda p: render(tmp_path / scad_file(p), tmp_path / part_file(p, "stl")), parts))
     P, Q = model.placements, hk.placements
     place = {"housing": Q["housing"], "motor_mount": Q["motor_mount"], "wave_generator": P["wave_generator"],
              "circular_spline": P["circular_spline"]}
-    sol = {p: solid(trimesh.load(tmp_path / f"{p}.stl"), place[p].matrix()) for p in parts}
+    sol = {p: solid(trimesh.load(tmp_path / part_file(p, "stl")), place[p].matrix()) for p in parts}
     for i, a in enumerate(parts):
         for c in parts[i + 1:]:
             assert (sol[a] ^ sol[c]).volume() < 2e-3, (kind, a, c)

@@ -23,6 +23,7 @@ import pytest
 
 from generator.cli import main
 from generator.config import load_config
+from generator.layout import scad_file
 from generator.wave import WAVE_TYPES
 from cli_util import run_cli as _cli
 
@@ -177,7 +178,7 @@ def test_rendered_conjugate_parts(capsys, tmp_path, example, profile):
     from test_design import evaluate_all
     folder = tmp_path / "out"
     assert _cli(capsys, "scad", example, "--out", str(folder), "--set", f"flexspline.profile={profile}")[0] == 0
-    assert "space_profile = hd_circ_space" in (folder / "circular_spline.scad").read_text()
+    assert "space_profile = hd_circ_space" in (folder / scad_file("circular_spline")).read_text()
     # main's generated files set $vpr/$vpt/$vpd, and OpenSCAD 2021.01 warns about them on every CSG
     # export ("Viewall and autocenter disabled in favor of $vp*", also for involute gear sets on
     # main): that line only is not counted here.
@@ -185,12 +186,12 @@ def test_rendered_conjugate_parts(capsys, tmp_path, example, profile):
            for k, v in evaluate_all(folder, tmp_path).items()}
     assert {k: v for k, v in bad.items() if v} == {}
     gs, d, hole_py = _emitted_pair(example, profile)
-    render(folder / "circular_spline.scad", tmp_path / "cs.svg", "profile_2d=true")
+    render(folder / scad_file("circular_spline"), tmp_path / "cs.svg", "profile_2d=true")
     hole = max(_svg_loops(tmp_path / "cs.svg"), key=len)           # the toothed hole (the rim's circle is coarse)
     assert abs(np.hypot(*hole.T).min() - np.hypot(*hole_py.T).min()) < 1e-4
     b = gs["circular_spline.min_backlash"]
     for angle in (0.0, 37.5, 95.0, 212.5):
-        render(folder / "flexspline_assembled.scad", tmp_path / "fs.svg", "profile_2d=true",
+        render(folder / scad_file("flexspline_assembled"), tmp_path / "fs.svg", "profile_2d=true",
                f"wave_generator_angle={angle}")
         outer = max(_svg_loops(tmp_path / "fs.svg"), key=lambda p: np.hypot(*p.T).max())
         gap = boundary_gap(hole, outer)

@@ -85,7 +85,8 @@ def test_prusaslicer_slices_a_generated_part_without_a_warning(tmp_path):
     from generator.model import build_model
     from openscad_util import render
     emit(build_model(load_config(ROOT / "examples" / "demo.toml")), tmp_path)
-    render(tmp_path / "spacer.scad", tmp_path / "spacer.stl")
+    from generator.layout import scad_file
+    render(tmp_path / scad_file("spacer"), tmp_path / "spacer.stl")
     proc = subprocess.run([PRUSA, "--loglevel=2", "--export-gcode", "--output", str(tmp_path / "spacer.gcode"),
                            str(tmp_path / "spacer.stl")], capture_output=True, text=True, timeout=300,
                           cwd=tmp_path)
