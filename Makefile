@@ -1,9 +1,11 @@
-# hdgear: `make` builds the default gear set's SCAD files and STL (the printable demonstrator,
-# examples/demo.toml); `make test` runs the tests.
+# hdgear: `make` builds the default gear set's SCAD files, and its print files as STL and 3MF
+# (the printable demonstrator, examples/demo.toml): out/<set>/print/ holds every printable part
+# (source, STL, 3MF), out/<set>/assembled/ the assembled, deformed state (not for a slicer).
+# `make test` runs the tests.
 #   make CONFIG=examples/paper.toml      another gear set (output in out/<file stem>/)
 #   make scad | stl | png | dxf | gif | docs | bench | test | upgrade | clean
 #   make OPENSCAD=/path/to/openscad      a particular OpenSCAD (default: `openscad` on PATH)
-#   make PARAMS=name                     render with the Customizer parameter set `name` (<part>.json)
+#   make PARAMS=name                     render with the Customizer parameter set `name` (print/<part>.json)
 
 VENV     := .venv
 CONFIG   ?= examples/demo.toml
