@@ -168,6 +168,10 @@ class OutputFolder:
       ``name.edited.ext`` (named in the notice);
     - any other file or folder in the way stops the run with one line, before anything is
       written;
+    - a file the manifest lists at its place in an earlier layout of the folder (``put``'s
+      ``former``) moves to its new place in the same commit, a hand edit with it (kept as the
+      edit, with a notice); ``move_along`` takes a file of the user's with it (a Customizer
+      parameter set beside a part);
     - files are staged in ``.hdgear-staging-*/`` inside the folder and renamed into place;
       a journal there lets the next run roll back a run that was killed mid-commit.
 
