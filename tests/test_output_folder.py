@@ -316,6 +316,20 @@ def test_the_moved_edit_renders_from_print(capsys, flat, tmp_path):
     assert trimesh.load(tmp_path / "cs.stl").extents[2] == pytest.approx(15, abs=1e-3)
 
 
+def test_a_moved_edit_that_uses_a_file_no_longer_written_says_so(capsys, flat):
+    """The flat layout's flexspline.scad read the output flange (`use <output_flange.scad>`), which
+    is gone: the moved edit keeps the line (it is the user's), and one more line says what to do."""
+    fs = flat / "flexspline.scad"
+    fs.write_bytes(fs.read_bytes() + b"use <output_flange.scad>   // hdgear_output_flange_bolts()\n")
+    code, _, err = scad(capsys, flat)
+    lines = err.strip().splitlines()
+    assert code == 0 and len(lines) == 4, lines     # circular_spline and flexspline moved, spacer.json, this
+    assert lines[-1] == (f"hdgear: notice: {flat / scad_file('flexspline')}: your edit's `use <output_flange.scad>` names a file that is not in the folder (the kit's output "
+                         f"hub replaced the output flange), so OpenSCAD will not find it; take that line and what "
+                         f"uses it out, or start again from a fresh file with --force")
+    assert b"\nuse <output_flange.scad>" in (flat / scad_file("flexspline")).read_bytes()
+
+
 def test_a_flat_layout_folder_with_force_keeps_the_edit_as_edited_scad(capsys, flat):
     edited = (flat / "circular_spline.scad").read_bytes()
     code, _, err = scad(capsys, flat, "--force")

@@ -148,18 +148,32 @@ def emit(model: GearModel, out_dir: str | Path, force: bool = False, notify=None
     # the new folder), and the Customizer's parameter sets beside it follow it.
     flat = {layout.flat_file(p): layout.scad_file(p) for p in PARTS + KIT_PARTS + PREVIEW}
     moved = {**flat, **{rel: rel for rel in files if rel not in flat.values()}}
+    dangling: list[str] = []
+
+    def adapt(text: bytes, former: str, name: str) -> bytes:
+        """An edited file of the flat layout, moved: its paths set; a path to nothing is said."""
+        new = relocated(text, old_rel=former, new_rel=name, moved=moved)
+        for m in _USE_LINE.finditer(new):
+            path = m["path"].decode("utf-8", "surrogateescape")
+            target = posixpath.normpath(posixpath.join(posixpath.dirname(name), path))
+            if target not in files and not (Path(out_dir) / target).is_file():
+                why = (" (the kit's output hub replaced the output flange)"
+                       if posixpath.basename(target) == "output_flange.scad" else "")
+                dangling.append(f"{Path(out_dir) / name}: your edit's `{m[0].decode('utf-8', 'replace').strip()}` "
+                                f"names a file that is not in the folder{why}, so OpenSCAD will not find it; take "
+                                f"that line and what uses it out, or start again from a fresh file with --force")
+        return new
     with OutputFolder(out_dir, owner="scad", command=command, force=force) as folder:
         for name, text in files.items():
             former = next((old for old, new in flat.items() if new == name), None)
             folder.put(name, text, former=former,
-                       adapt=None if former is None else
-                       functools.partial(relocated, old_rel=former, new_rel=name, moved=moved))
+                       adapt=None if former is None else functools.partial(adapt, former=former, name=name))
         for old, new in flat.items():
             if folder.moving(old):
                 folder.move_along(posixpath.splitext(old)[0] + ".json", posixpath.splitext(new)[0] + ".json")
         folder.commit()
     if notify is None:
         notify = lambda text: print(f"hdgear: notice: {text}", file=sys.stderr)  # noqa: E731
-    for text in folder.notices:
+    for text in folder.notices + ([] if force else dangling):
         notify(text)
     return [Path(out_dir) / name for name in files]
