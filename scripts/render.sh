@@ -11,7 +11,8 @@ read -ra os <<< "$1"; src=$2; out=$3; shift 3
 mkdir -p "$(dirname "$out")"
 ext=${out##*.}
 tmp="$(dirname "$out")/.$(basename "$out").tmp.$ext"
-log="$out.log"
+# OpenSCAD's log beside the file, hidden (print/ holds what goes to the slicer; a failure names the log)
+log="$(dirname "$out")/.$(basename "$out").log"
 start=$(date +%s.%N)
 if "${os[@]}" "$@" -o "$tmp" "$src" >"$log" 2>&1 && [ -s "$tmp" ] && ! grep -qE '^(ERROR|WARNING):' "$log"; then
   mv -f "$tmp" "$out"
