@@ -33,8 +33,6 @@ DATA_FILE = "gear_set_points.scad"
 LIBRARY_DIR = "lib"
 #: The slicer's output (`make slice`).
 GCODE_DIR = "gcode"
-#: Pictures of the assembly that are no part's own file.
-ASSEMBLED_PICTURES = ("assembly.gif", "exploded.png")
 
 
 def part_dir(part: str) -> str:
