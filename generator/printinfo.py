@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import layout
+
 ROOT = Path(__file__).resolve().parents[1]
 PROFILES = ROOT / "profiles"
 
@@ -28,7 +30,6 @@ ORIENTATION = {
     "flexspline": "standing on its bottom, open end up",
     "circular_spline": "flat",
     "wave_generator": "as generated (plate or cam down)",
-    "output_flange": "flat, nut traps down",
     "spacer": "upright",
     "housing": "web down, tube up",
     "motor_mount": "plate down (motor side on the bed), skirt up",
@@ -89,7 +90,7 @@ def print_summary(model, out_dir: str | Path) -> str:
     total_solid = total_sliced = 0.0
     for r in rows:
         part = Path(r["file"]).stem
-        st = gcode_stats(out_dir / "gcode" / f"{part}.gcode")
+        st = gcode_stats(out_dir / layout.gcode_file(part))
         grams = st["grams"] if st and st["grams"] is not None else None
         mass = r["mass_g"]
         total_solid += (mass or 0.0) * r["qty"]

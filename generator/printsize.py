@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 #: Every part a maker prints, by its file's name (generator.layout.part_file), and how it lies.
-PRINTED = ("flexspline", "circular_spline", "wave_generator", "spacer", "output_flange", "housing",
+PRINTED = ("flexspline", "circular_spline", "wave_generator", "spacer", "housing",
            "motor_mount", "output_hub", "bearing_spacer", "coupon_bearing", "coupon_bore", "coupon_screw",
            "coupon_teeth")
 
@@ -115,7 +115,6 @@ def print_sizes(model) -> dict[str, tuple[float, float, float]]:
 
     * flexspline: the cup standing on its bottom, 2 r_tip across, cup length + face width high;
     * circular spline: 2 (r_root + rim) across, the face width high;
-    * output flange: its disc and the pointer (pointer_radius from the axis);
     * housing, motor mount, output hub, bearing spacer: bodies of revolution (generator/kit.py);
       the motor mount's plate on the bed with the skirt (plate + the step down onto the circular
       spline + the grip on the housing tube);
@@ -131,8 +130,6 @@ def print_sizes(model) -> dict[str, tuple[float, float, float]]:
         "circular_spline": (d_cs, d_cs, W),
         "wave_generator": wave_generator_size(model.wave_parts),
         "spacer": (kit.spacer_outside, kit.spacer_outside, kit.spacer_length),
-        "output_flange": (0.5 * kit.flange_diameter + max(kit.pointer_radius, 0.5 * kit.flange_diameter),
-                          kit.flange_diameter, kit.flange_thickness),
         "housing": (hk.outside, hk.outside, hk.z_tube_top - hk.z_web),
         "motor_mount": (hk.skirt_outside, hk.skirt_outside, hk.plate + (hk.plate_z - hk.z_cs_top) + hk.skirt_grip),
         "output_hub": (hk.load_disc, hk.load_disc, -hk.z_load),

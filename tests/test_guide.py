@@ -21,6 +21,7 @@ import pytest
 
 from generator.animate import output_turns_for, strobe_frames
 from generator.guide import PARTS, STEPS, picture_name
+from generator.layout import scad_file
 
 ROOT = Path(__file__).resolve().parents[1]
 GUIDE = ROOT / "docs" / "printing.md"
@@ -59,7 +60,7 @@ def test_every_part_a_step_names_is_shown_by_the_assembly(tmp_path):
     from generator.config import load_config
     from generator.emit.scad import render_files
     from generator.model import build_model
-    text = render_files(build_model(load_config(ROOT / "examples" / "demo.toml")))["assembly.scad"]
+    text = render_files(build_model(load_config(ROOT / "examples" / "demo.toml")))[scad_file("assembly")]
     shown = set(re.findall(r'fitted\("([a-z_]+)"\)', text))
     assert shown == set(PARTS)
     assert all(p in PARTS for s in STEPS for p in s.fitted + s.lit)

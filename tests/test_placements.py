@@ -40,7 +40,7 @@ from generator.bom import bom
 from generator.config import load_config
 from generator.emit.scad import emit
 from generator.kit import CS_FIT
-from generator.layout import part_file
+from generator.layout import part_file, scad_file
 from generator.model import build_model
 from generator.placements import SAGITTA, SHAFT_LENGTH, placements
 from cli_util import run_cli
@@ -109,7 +109,7 @@ def designed_fits(model) -> dict[tuple[str, str], tuple[float, float]]:
 
 def _only_flexspline(model, phase: float) -> list[str]:
     """assembly.scad's defines that leave only the deformed flexspline, at wave generator angle `phase`."""
-    hide = ["circular_spline", "wave_generator", "output_flange", "spacer", "kit"]
+    hide = ["circular_spline", "wave_generator", "spacer", "kit"]
     if model.wave_parts.kind != "cam":
         hide.insert(2, "bearings")
     return [f"show_{q}=false" for q in hide] + ([f"wave_generator_angle={phase:g}"] if phase else [])
@@ -128,7 +128,7 @@ def drive(request, tmp_path_factory):
     places = {ph: placements(model, ph) for ph in PHASES}
     printed = sorted({p["file"] for p in places[0.0] if p["kind"] == "print"})
     jobs = [(d / part_file(Path(f).stem, "scad"), d / f, ()) for f in printed]
-    jobs += [(d / "assembly.scad", d / f"loft_{ph:g}.stl", tuple(_only_flexspline(model, ph)))
+    jobs += [(d / scad_file("assembly"), d / f"loft_{ph:g}.stl", tuple(_only_flexspline(model, ph)))
              for ph in PHASES]
     with ThreadPoolExecutor(max_workers=2) as pool:
         list(pool.map(lambda j: render_cached(j[0], j[1], *j[2]), jobs))
