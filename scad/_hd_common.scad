@@ -314,3 +314,88 @@ module _hd_layer_stack_(layers, hole) {
                    holed ? _hd_wall(off[2 * nl], off[2 * nl + 1], len(hole), hole=true) : []);
     _hd_polyhedron(rings, concat([[for (i = [len(bottom) - 1:-1:0]) bottom[i]], top], steps, walls));
 }
+
+
+// =============================================================================================
+// Kit parts as one polyhedron (housing.scad, coupons.scad).  The housing, motor mount, output
+// hub and coupons have flat faces pierced by many off-axis holes (inserts, bolts, nut pockets,
+// seats); each such face is ONE face polygon whose holes are bridged in automatically (below),
+// and the parts' bodies of revolution are built ring by ring, with rotate_extrude()'s points.
+
+// A loop of ring r as [global indices, its 2D points]: what _hd_face() takes.  off = _hd_offsets().
+function _hd_ring_loop(rings, off, r) = [[for (i = [0:len(rings[r][0]) - 1]) off[r] + i], rings[r][0]];
+
+// A face polygon reversed (an up-facing face built counter-clockwise from +z, turned to face down).
+function _hd_flip(f) = [for (i = [len(f) - 1:-1:0]) f[i]];
+
+// One face polygon (global indices, counter-clockwise seen from +z) of the region inside the
+// loop `outer` and outside the loops `holes`, all given as [indices, points] (counter-clockwise;
+// the holes disjoint, inside `outer`, each convex).  Every hole is joined to the face by a
+// zero-width bridge as in _hd_keyhole(), found as earcut's hole elimination does: holes in order
+// of their leftmost x, each from its leftmost point to the nearest vertex of the face built so
+// far (the outer loop and the holes joined before) that lies left of it and that it sees, i.e.
+// the bridge crosses no loop edge and no earlier bridge.  Such a vertex always exists (the
+// holes not joined yet lie right of the point); none is used for two bridges.
+function _hd_face(outer, holes) =
+    let(order = [for (x = _hd_sort([for (k = [0:1:len(holes) - 1]) [min([for (p = holes[k][1]) p[0]]), k]])) x[1]],
+        loops = concat([outer], holes),
+        edges = [for (l = loops) let(m = len(l[0]))
+                     [for (i = [0:m - 1]) let(j = (i + 1) % m) [l[0][i], l[0][j], l[1][i], l[1][j]]]],
+        boxes = [for (l = loops) _hd_box(l[1])])
+    _hd_face_join([for (i = [0:len(outer[0]) - 1]) [outer[0][i], outer[1][i], false]], holes, order, 0, edges, boxes, []);
+
+// Axis-aligned bounding box [[xmin, ymin], [xmax, ymax]] of 2D points.
+function _hd_box(pts) = [[min([for (p = pts) p[0]]), min([for (p = pts) p[1]])],
+                         [max([for (p = pts) p[0]]), max([for (p = pts) p[1]])]];
+
+// Join holes[order[k]], holes[order[k + 1]], ... to the face seq = [[index, point, used], ...]
+// (used: the vertex ends a bridge, so it is in seq twice); bridges: the bridges so far as edges.
+function _hd_face_join(seq, holes, order, k, edges, boxes, bridges) =
+    k == len(order) ? [for (e = seq) e[0]]
+    : let(h = holes[order[k]], m = len(h[0]),
+          xs = [for (p = h[1]) p[0]], xm = min(xs),
+          lefts = [for (i = [0:m - 1]) if (xs[i] == xm) i],
+          s = [for (i = lefts) if (h[1][i][1] == min([for (j = lefts) h[1][j][1]])) i][0],   // the lowest leftmost
+          M = h[1][s],
+          cand = [for (c = [0:len(seq) - 1]) if (seq[c][1][0] < M[0] - 1e-9 && !seq[c][2]) c],
+          at = _hd_face_see(seq, cand, M, h[0][s], edges, boxes, bridges),
+          T = seq[max(at, 0)])
+      assert(at >= 0, "_hd_face(): a hole cannot be joined to the face (do two holes overlap?)")
+      // ..., T, the hole clockwise from M round to M, T, ...
+      _hd_face_join(concat([for (i = [0:1:at - 1]) seq[i]], [[T[0], T[1], true]],
+                           [for (j = [0:m]) let(i = (s - j + m) % m) [h[0][i], h[1][i], j == 0 || j == m]],
+                           [[T[0], T[1], true]], [for (i = [at + 1:1:len(seq) - 1]) seq[i]]),
+                    holes, order, k + 1, edges, boxes, concat(bridges, [[h[0][s], T[0], M, T[1]]]));
+
+// Position in seq of the candidate (positions cand) nearest to M that M sees; -1 if none.
+function _hd_face_see(seq, cand, M, iM, edges, boxes, bridges) =
+    len(cand) == 0 ? -1
+    : let(d = [for (q = cand) norm(seq[q][1] - M)], dm = min(d),
+          q = [for (i = [0:len(cand) - 1]) if (d[i] == dm) cand[i]][0],
+          T = seq[q][1], iT = seq[q][0], lo = [min(M[0], T[0]), min(M[1], T[1])], hi = [max(M[0], T[0]), max(M[1], T[1])],
+          blocked = len([for (l = [0:len(edges) - 1])
+                             if (boxes[l][0][0] <= hi[0] + 1e-9 && boxes[l][1][0] >= lo[0] - 1e-9
+                                 && boxes[l][0][1] <= hi[1] + 1e-9 && boxes[l][1][1] >= lo[1] - 1e-9)
+                                 for (e = edges[l]) if (_hd_blocks(e, M, T, iM, iT)) 1])
+                    + len([for (e = bridges) if (_hd_blocks(e, M, T, iM, iT)) 1]))
+      blocked == 0 ? q : _hd_face_see(seq, [for (c = cand) if (c != q) c], M, iM, edges, boxes, bridges);
+
+// Does the edge e = [index, index, point, point] touch the segment M-T (indices iM, iT) anywhere
+// but at a shared end?
+function _hd_blocks(e, M, T, iM, iT) =
+    e[0] == iM || e[1] == iM || e[0] == iT || e[1] == iT ? false
+    : let(a = e[2], b = e[3])
+      max(a[0], b[0]) < min(M[0], T[0]) - 1e-9 || min(a[0], b[0]) > max(M[0], T[0]) + 1e-9
+      || max(a[1], b[1]) < min(M[1], T[1]) - 1e-9 || min(a[1], b[1]) > max(M[1], T[1]) + 1e-9 ? false
+      : let(d = T - M, f = b - a, tol = 1e-12 * (d * d + f * f),
+            o1 = _hd_cross(d, a - M), o2 = _hd_cross(d, b - M), o3 = _hd_cross(f, M - a), o4 = _hd_cross(f, T - a))
+        !((o1 > tol && o2 > tol) || (o1 < -tol && o2 < -tol) || (o3 > tol && o4 > tol) || (o3 < -tol && o4 < -tol));
+
+// Rings of a body of revolution: one ring of n points per profile point [r, z] (r > 0), at
+// rotate_extrude()'s angles (180 + 360 i / n deg), as [[loop, z], ...].  _hd_wall(off[i],
+// off[i + 1], n) is then the surface swept by the profile's edge i -> i + 1 when the profile
+// runs counter-clockwise in the (r, z) plane.
+function _hd_revolve_rings(profile, n) = [for (p = profile) [_hd_circle_pts(p[0], n, a0=180), p[1]]];
+
+// A chain of points without consecutive repeats (a zero-height step of a profile).
+function _hd_chain(l) = [for (i = [0:len(l) - 1]) if (i == 0 || norm(l[i] - l[i - 1]) > 1e-9) l[i]];

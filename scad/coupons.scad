@@ -72,13 +72,23 @@ module hd_coupon_bearing(seats, journals, thickness, journal_height) {
     n = len(seats);
     pitch = max(seats) + 4;
     row = max(journals) + 6;
-    linear_extrude(height = thickness, convexity = 4) difference() {
-        translate([-pitch / 2, -row]) square([n * pitch, row + pitch]);
-        for (i = [0:n - 1]) translate([i * pitch, pitch / 2]) circle(d = seats[i]);
-        translate([floor(n / 2) * pitch, -row]) rotate(45) square(1, center = true);
-    }
-    translate([0, -row / 2, thickness - 0.01]) linear_extrude(height = journal_height + 0.01, convexity = 2)
-        for (i = [0:n - 1]) translate([i * pitch, 0]) circle(d = journals[i]);
+    t = thickness;
+    zt = thickness + journal_height;
+    outline = _hd_coupon_outline([-pitch / 2, -row], [n * pitch - pitch / 2, pitch], floor(n / 2) * pitch);
+    seat = [for (i = [0:n - 1]) _hd_circle_pts(seats[i] / 2, _hd_frag(seats[i] / 2), [i * pitch, pitch / 2])];
+    peg = [for (i = [0:n - 1]) _hd_circle_pts(journals[i] / 2, _hd_frag(journals[i] / 2), [i * pitch, -row / 2])];
+    // rings: plate 0, 1; per seat its hole at 0 and t; per peg its foot at t and its top
+    rings = concat([[outline, 0], [outline, t]], [for (c = seat) each [[c, 0], [c, t]]],
+                   [for (c = peg) each [[c, t], [c, zt]]]);
+    off = _hd_offsets([for (r = rings) r[0]]);
+    loop = function(r) _hd_ring_loop(rings, off, r);
+    _hd_polyhedron(rings, concat(
+        [_hd_flip(_hd_face(loop(0), [for (i = [0:n - 1]) loop(2 + 2 * i)])),
+         _hd_face(loop(1), concat([for (i = [0:n - 1]) loop(3 + 2 * i)], [for (i = [0:n - 1]) loop(2 + 2 * n + 2 * i)]))],
+        [for (i = [0:n - 1]) loop(3 + 2 * n + 2 * i)[0]],                                   // the pegs' tops
+        _hd_wall(off[0], off[1], len(outline)),
+        [for (i = [0:n - 1]) each _hd_wall(off[2 + 2 * i], off[3 + 2 * i], len(seat[i]), hole=true)],
+        [for (i = [0:n - 1]) each _hd_wall(off[2 + 2 * n + 2 * i], off[3 + 2 * n + 2 * i], len(peg[i]))]));
 }
 
 
@@ -101,11 +111,25 @@ module hd_coupon_bearing(seats, journals, thickness, journal_height) {
 //   hd_coupon_screw([3.3, 3.4, 3.5], [5.6, 5.7, 5.8], 5, 2.6, $fn = 32);
 module hd_coupon_screw(holes, nut_flats, thickness, nut_depth) {
     assert(len(holes) == len(nut_flats) && nut_depth < thickness, "hd_coupon_screw(): one trap per hole, nut_depth < thickness");
+    ok = assert(len([for (i = [0:len(holes) - 1]) if (!(holes[i] < nut_flats[i])) 1]) == 0,
+                "hd_coupon_screw(): each hole must be smaller than its nut trap (across flats)");
+    n = len(holes);
     pitch = max(nut_flats) + 5;
-    hd_coupon_plate(pitch, len(holes), nut_depth, pitch)
-        rotate(30) circle(r = nut_flats[$idx] / sqrt(3), $fn = 6);
-    translate([0, 0, nut_depth - 0.01]) hd_coupon_plate(pitch, len(holes), thickness - nut_depth + 0.01, pitch)
-        circle(d = holes[$idx]);
+    outline = _hd_coupon_outline([-pitch / 2, -pitch / 2], [n * pitch - pitch / 2, pitch / 2], floor(n / 2) * pitch);
+    trap = [for (i = [0:n - 1]) _hd_circle_pts(nut_flats[i] / sqrt(3), 6, [i * pitch, 0], 30)];
+    hole = [for (i = [0:n - 1]) _hd_circle_pts(holes[i] / 2, _hd_frag(holes[i] / 2), [i * pitch, 0])];
+    // rings: plate 0, 1; per variant the trap at 0 and nut_depth, the hole at nut_depth and thickness
+    rings = concat([[outline, 0], [outline, thickness]],
+                   [for (i = [0:n - 1]) each [[trap[i], 0], [trap[i], nut_depth], [hole[i], nut_depth], [hole[i], thickness]]]);
+    off = _hd_offsets([for (r = rings) r[0]]);
+    loop = function(r) _hd_ring_loop(rings, off, r);
+    _hd_polyhedron(rings, concat(
+        [_hd_flip(_hd_face(loop(0), [for (i = [0:n - 1]) loop(2 + 4 * i)])),
+         _hd_face(loop(1), [for (i = [0:n - 1]) loop(5 + 4 * i)])],
+        [for (i = [0:n - 1]) _hd_flip(_hd_face(loop(3 + 4 * i), [loop(4 + 4 * i)]))],       // the traps' ceilings
+        _hd_wall(off[0], off[1], len(outline)),
+        [for (i = [0:n - 1]) let(r = 2 + 4 * i) each concat(_hd_wall(off[r], off[r + 1], 6, hole=true),
+                                                              _hd_wall(off[r + 2], off[r + 3], len(hole[i]), hole=true))]));
 }
 
 
@@ -134,3 +158,14 @@ module hd_coupon_bore(bores, thickness, bore_flats=undef, hexes=undef) {
         _hd_bore2d(is_undef(hexes) ? bores[$idx] : 0, is_undef(bore_flats) ? undef : bore_flats[$idx],
                    is_undef(hexes) ? undef : hexes[$idx]);
 }
+
+
+// Section: Internal helpers
+
+
+// The coupons' plate outline, counter-clockwise: the rectangle from lo to hi with the notch
+// that marks the kit's own variant, a 1 mm square turned 45 deg centred at x = notch on the
+// front edge (y = lo[1]) -- the outline of hd_coupon_plate()'s 2D difference.
+function _hd_coupon_outline(lo, hi, notch) =
+    let(h = sqrt(2) / 2)
+    [lo, [notch - h, lo[1]], [notch, lo[1] + h], [notch + h, lo[1]], [hi[0], lo[1]], hi, [lo[0], hi[1]]];

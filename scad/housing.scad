@@ -21,6 +21,8 @@
 // FileSummary: Housing, motor mount, output hub and bearing spacers of the printed gearbox.
 //////////////////////////////////////////////////////////////////////
 
+include <_hd_common.scad>
+
 
 // Section: Housing
 
@@ -82,18 +84,25 @@ module hd_housing(outside, tube_bore, height, ledge_bore, ledge_top, ledge_depth
     rl = ledge_bore / 2;
     z0 = ledge_top - ledge_depth;
     cone = rt - rl;   // 45 deg: as deep as it is wide
-    rotate_extrude(convexity = 6)
-        polygon([[lip / 2, 0], [ro, 0], [ro, height], [rt, height], [rt, z0], [rl, z0], [rt, z0 - cone], [rt, web],
-                 [seat / 2 + seat_wall, web], [seat / 2 + seat_wall, web + seat_height], [seat / 2, web + seat_height],
-                 [seat / 2, web], [lip / 2, web]]);
-    // the ledge: an annulus with the insert holes, standing on the cone
-    translate([0, 0, z0 - 0.01]) linear_extrude(height = ledge_depth + 0.01, convexity = 4)
-        difference() {
-            circle(r = rt + 0.01);
-            circle(r = rl);
-            for (i = [0:bolt_holes[0] - 1]) rotate(360 * i / bolt_holes[0])
-                translate([bolt_holes[2] / 2, 0]) circle(d = bolt_holes[1], $fn = 24);
-        }
+    // The body of revolution, the ledge included, counter-clockwise in (r, z) from the web's
+    // bore; profile edge `ledge` is the ledge's top face, which the insert holes pierce.
+    profile = [[lip / 2, 0], [ro, 0], [ro, height], [rt, height], [rt, ledge_top], [rl, ledge_top], [rl, z0],
+               [rt, z0 - cone], [rt, web], [seat / 2 + seat_wall, web], [seat / 2 + seat_wall, web + seat_height],
+               [seat / 2, web + seat_height], [seat / 2, web], [lip / 2, web]];
+    ledge = 4;
+    n = _hd_frag(ro);                 // rotate_extrude() takes the widest radius's facet count
+    np = len(profile);
+    count = bolt_holes[0];
+    holes = [for (i = [0:count - 1]) let(a = 360 * i / count)
+                _hd_circle_pts(bolt_holes[1] / 2, 24, bolt_holes[2] / 2 * [cos(a), sin(a)], a)];
+    rings = concat(_hd_revolve_rings(profile, n), [for (h = holes) each [[h, z0], [h, ledge_top]]]);
+    off = _hd_offsets([for (r = rings) r[0]]);
+    loop = function(r) _hd_ring_loop(rings, off, r);
+    _hd_polyhedron(rings, concat(
+        [for (i = [0:np - 1]) if (i != ledge) each _hd_wall(off[i], off[(i + 1) % np], n)],
+        [_hd_face(loop(ledge), concat([loop(ledge + 1)], [for (j = [0:count - 1]) loop(np + 2 * j + 1)]))],
+        // the blind holes: walls down to the ledge's lower face, a floor there
+        [for (j = [0:count - 1]) let(r = np + 2 * j) each concat(_hd_wall(off[r], off[r + 1], 24, hole=true), [loop(r)[0]])]));
 }
 
 
@@ -139,19 +148,28 @@ module hd_motor_mount(outside, plate, pilot, motor_holes, bolt_holes, skirt_bore
                 && (motor_holes[0] == 0 || motor_holes[0] / sqrt(2) - motor_holes[1] / 2 > pilot / 2),
                 str(who, ": motor_holes must be [square, diameter] clear of the pilot hole, got ", motor_holes))
          true;
-    linear_extrude(height = plate, convexity = 4)
-        difference() {
-            circle(d = outside);
-            circle(d = pilot);
-            if (motor_holes[0] > 0)
-                for (x = [-1, 1], y = [-1, 1]) translate(motor_holes[0] / 2 * [x, y]) circle(d = motor_holes[1], $fn = 24);
-            for (i = [0:bolt_holes[0] - 1]) rotate(360 * i / bolt_holes[0])
-                translate([bolt_holes[2] / 2, 0]) circle(d = bolt_holes[1], $fn = 24);
-        }
-    rotate_extrude(convexity = 4)
-        polygon([[skirt_bore / 2, plate - 0.01], [outside / 2, plate - 0.01], [outside / 2, plate + skirt_height + grip],
-                 [grip_bore / 2, plate + skirt_height + grip], [grip_bore / 2, plate + skirt_height],
-                 [skirt_bore / 2, plate + skirt_height]]);
+    // The outside and the skirt as a body of revolution, counter-clockwise in (r, z) from the
+    // plate's bottom face round to its top face; those two faces carry the holes.
+    top = plate + skirt_height + grip;
+    profile = _hd_chain([[outside / 2, 0], [outside / 2, top], [grip_bore / 2, top], [grip_bore / 2, plate + skirt_height],
+                         [skirt_bore / 2, plate + skirt_height], [skirt_bore / 2, plate]]);
+    n = _hd_frag(outside / 2);
+    np = len(profile);
+    count = bolt_holes[0];
+    holes = concat([_hd_circle_pts(pilot / 2, _hd_frag(pilot / 2))],
+                   motor_holes[0] > 0 ? [for (x = [-1, 1], y = [-1, 1])
+                                            _hd_circle_pts(motor_holes[1] / 2, 24, motor_holes[0] / 2 * [x, y])] : [],
+                   [for (i = [0:count - 1]) let(a = 360 * i / count)
+                       _hd_circle_pts(bolt_holes[1] / 2, 24, bolt_holes[2] / 2 * [cos(a), sin(a)], a)]);
+    nh = len(holes);
+    rings = concat(_hd_revolve_rings(profile, n), [for (h = holes) each [[h, 0], [h, plate]]]);
+    off = _hd_offsets([for (r = rings) r[0]]);
+    loop = function(r) _hd_ring_loop(rings, off, r);
+    _hd_polyhedron(rings, concat(
+        [for (i = [0:np - 2]) each _hd_wall(off[i], off[i + 1], n)],
+        [_hd_flip(_hd_face(loop(0), [for (j = [0:nh - 1]) loop(np + 2 * j)])),        // on the bed
+         _hd_face(loop(np - 1), [for (j = [0:nh - 1]) loop(np + 2 * j + 1)])],        // inside the skirt
+        [for (j = [0:nh - 1]) each _hd_wall(off[np + 2 * j], off[np + 2 * j + 1], len(holes[j]), hole=true)]));
 }
 
 
@@ -198,22 +216,48 @@ module hd_output_hub(load_disc, load_thickness, journal, journal_height, hub_bol
          assert(is_num(bore) && bore >= 0 && bore / 2 < hub_bolts[2] / 2 - nut_flats / sqrt(3),
                 str(who, ": bore must clear the nut pockets"))
          true;
-    module holes(spec, hex=false)
-        for (i = [0:spec[0] - 1]) rotate(360 * i / spec[0]) translate([spec[2] / 2, 0])
-            if (hex) rotate(30) circle(r = nut_flats / sqrt(3), $fn = 6); else circle(d = spec[1], $fn = 24);
-    linear_extrude(height = load_thickness, convexity = 4)
-        difference() {
-            circle(d = load_disc);
-            if (bore > 0) circle(d = bore);
-            holes(hub_bolts, true);
-            rotate(180 / load_bolts[0]) holes(load_bolts);
-        }
-    translate([0, 0, load_thickness - 0.01]) linear_extrude(height = journal_height + 0.01, convexity = 4)
-        difference() {
-            circle(d = journal);
-            if (bore > 0) circle(d = bore);
-            holes(hub_bolts);
-        }
+    // A load hole lies outside the journal (through the disc) or under it (blind, capped by it).
+    ok2 = assert(hub_bolts[1] < nut_flats, str(who, ": the hub bolt holes (", hub_bolts[1],
+                                               " mm) must be smaller than the nut pockets (", nut_flats, " mm across flats)"))
+          assert(load_bolts[2] / 2 - load_bolts[1] / 2 > journal / 2 || load_bolts[2] / 2 + load_bolts[1] / 2 < journal / 2,
+                 str(who, ": the load bolt holes must lie wholly outside the journal's edge or wholly under it"))
+          true;
+    lt = load_thickness;
+    zt = load_thickness + journal_height;
+    disc = _hd_circle_pts(load_disc / 2, _hd_frag(load_disc / 2));
+    jour = _hd_circle_pts(journal / 2, _hd_frag(journal / 2));
+    hc = [for (i = [0:hub_bolts[0] - 1]) 360 * i / hub_bolts[0]];                        // hub bolt angles
+    lc = [for (i = [0:load_bolts[0] - 1]) 180 / load_bolts[0] + 360 * i / load_bolts[0]];  // load bolts, between
+    at = function(d, a) d / 2 * [cos(a), sin(a)];
+    pockets = [for (a = hc) _hd_circle_pts(nut_flats / sqrt(3), 6, at(hub_bolts[2], a), a + 30)];
+    hub = [for (a = hc) _hd_circle_pts(hub_bolts[1] / 2, 24, at(hub_bolts[2], a), a)];
+    load = [for (a = lc) _hd_circle_pts(load_bolts[1] / 2, 24, at(load_bolts[2], a), a)];
+    capped = load_bolts[2] / 2 < journal / 2;   // the load holes under the journal
+    nb = bore > 0 ? 1 : 0;
+    nh = hub_bolts[0];
+    nl = load_bolts[0];
+    // rings: disc 0, 1; journal 2, 3; bore 4, 5; per hub bolt pocket, pocket top, hole, hole top; per load hole 2
+    rings = concat([[disc, 0], [disc, lt], [jour, lt], [jour, zt]],
+                   bore > 0 ? let(b = _hd_circle_pts(bore / 2, _hd_frag(bore / 2))) [[b, 0], [b, zt]] : [],
+                   [for (j = [0:nh - 1]) each [[pockets[j], 0], [pockets[j], lt], [hub[j], lt], [hub[j], zt]]],
+                   [for (j = [0:nl - 1]) each [[load[j], 0], [load[j], lt]]]);
+    off = _hd_offsets([for (r = rings) r[0]]);
+    loop = function(r) _hd_ring_loop(rings, off, r);
+    h0 = 4 + 2 * nb;           // first pocket ring
+    l0 = h0 + 4 * nh;          // first load hole ring
+    bores = function(r) nb > 0 ? [loop(r)] : [];
+    _hd_polyhedron(rings, concat(
+        [_hd_flip(_hd_face(loop(0), concat(bores(4), [for (j = [0:nh - 1]) loop(h0 + 4 * j)],
+                                           [for (j = [0:nl - 1]) loop(l0 + 2 * j)]))),                    // load face
+         _hd_face(loop(1), concat([loop(2)], capped ? [] : [for (j = [0:nl - 1]) loop(l0 + 2 * j + 1)])),  // disc's top
+         _hd_face(loop(3), concat(bores(5), [for (j = [0:nh - 1]) loop(h0 + 4 * j + 3)]))],               // journal's top
+        [for (j = [0:nh - 1]) _hd_flip(_hd_face(loop(h0 + 4 * j + 1), [loop(h0 + 4 * j + 2)]))],           // pocket ceilings
+        capped ? [for (j = [0:nl - 1]) _hd_flip(loop(l0 + 2 * j + 1)[0])] : [],                             // capped holes
+        _hd_wall(off[0], off[1], len(disc)), _hd_wall(off[2], off[3], len(jour)),
+        nb > 0 ? _hd_wall(off[4], off[5], len(rings[4][0]), hole=true) : [],
+        [for (j = [0:nh - 1]) let(r = h0 + 4 * j) each concat(_hd_wall(off[r], off[r + 1], 6, hole=true),
+                                                                _hd_wall(off[r + 2], off[r + 3], 24, hole=true))],
+        [for (j = [0:nl - 1]) each _hd_wall(off[l0 + 2 * j], off[l0 + 2 * j + 1], 24, hole=true)]));
 }
 
 
