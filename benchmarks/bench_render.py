@@ -4,9 +4,11 @@ Each part's STL export is timed (OpenSCAD's CPU seconds, best of --runs) beside 
 the same mesh written out as one literal ``polyhedron(points, faces)`` .scad and exported the
 same way, in the same run. The floor is what OpenSCAD needs just to read and write that mesh,
 so the ratio says how much time the part's own SCAD (functions, 2D booleans, any CGAL 3D
-boolean) adds. Target: every printable part <= 2x its floor. The wave generator is measured for
-each of the five types (``--set wave_generator.type=...``; the dual-disk with a 21 mm tooth ring,
-as examples/demo.toml says). Then a clean ``make -j2 stl`` of the gear set, and with
+boolean) adds. Target: every printable part <= 2x its floor. The gear set's parts, then the kit's
+(the housing, motor mount, output hub, bearing spacer and the four fit coupons), then the wave
+generator of each of the five types (``--set wave_generator.type=...``; the dual-disk with a 21 mm
+tooth ring, as examples/demo.toml says) and the hand crank's input base (the motor mount with
+``wave_generator.shaft = "hex"``), each type or variant the gear set does not already have. Then a clean ``make -j2 stl`` of the gear set, and with
 ``--against DIR`` (another checkout with its own .venv, e.g. an older commit) the same make
 there, in the same run, for the speed-up.
 
@@ -117,6 +119,8 @@ def main() -> int:
     ap.add_argument("--config", default=str(ROOT / "examples" / "demo.toml"))
     ap.add_argument("--runs", type=int, default=3, help="exports per file (best CPU time)")
     ap.add_argument("--no-make", action="store_true", help="skip the whole-make timing")
+    ap.add_argument("--parts", help="comma-separated part names to time (default: every part); e.g. the kit's: "
+                    + ",".join(KIT_PARTS))
     ap.add_argument("--against", help="another checkout (with its .venv) whose clean make to time in the same run")
     args = ap.parse_args()
     openscad = shutil.which(os.environ.get("OPENSCAD", "openscad"))  # the one make uses
@@ -129,12 +133,22 @@ def main() -> int:
     t0 = time.perf_counter()
     emit(build_model(load_config(args.config)), tempfile.mkdtemp())
     print(f"  {'python: model + emit':40s} {time.perf_counter() - t0:7.3f} s")
-    oks = part_rows(openscad, args.config, [], PARTS, args.runs, "")
-    configured = load_config(args.config)["wave_generator.type"]
+    every = PARTS + KIT_PARTS
+    chosen = every if not args.parts else tuple(p.strip() for p in args.parts.split(","))
+    unknown = [p for p in chosen if p not in every]
+    if unknown:
+        print(f"bench_render: error: --parts: {', '.join(unknown)} is not a part; the parts are {', '.join(every)}",
+              file=sys.stderr)
+        return 2
+    oks = part_rows(openscad, args.config, [], chosen, args.runs, "")
+    configured = load_config(args.config)
     for kind in WAVE_TYPES:
-        if kind != configured:
+        if kind != configured["wave_generator.type"] and "wave_generator" in chosen:
             oks += part_rows(openscad, args.config, [f"wave_generator.type={kind}"] + EXTRA.get(kind, []),
                              ("wave_generator",), args.runs, f" ({kind})")
+    if configured["wave_generator.shaft"] != "hex" and "motor_mount" in chosen:   # the motor mount becomes the hand crank's input base
+        oks += part_rows(openscad, args.config, ["wave_generator.shaft=hex"], ("motor_mount",), args.runs,
+                         " (hex: input base)")
     print(f"  printable parts within {TARGET_RATIO:g}x of their floor: {sum(oks)} of {len(oks)}")
     if not args.no_make:
         dt, ok, err = clean_make(ROOT, args.config)

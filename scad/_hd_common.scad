@@ -332,24 +332,25 @@ function _hd_flip(f) = [for (i = [len(f) - 1:-1:0]) f[i]];
 // loop `outer` and outside the loops `holes`, all given as [indices, points] (counter-clockwise;
 // the holes disjoint, inside `outer`, each convex).  Every hole is joined to the face by a
 // zero-width bridge as in _hd_keyhole(), found as earcut's hole elimination does: holes in order
-// of their leftmost x, each from its leftmost point to the nearest vertex of the face built so
-// far (the outer loop and the holes joined before) that lies left of it and that it sees, i.e.
-// the bridge crosses no loop edge and no earlier bridge.  Such a vertex always exists (the
-// holes not joined yet lie right of the point); none is used for two bridges.
+// of their leftmost x, each from its leftmost point M to the nearest vertex of the face built so
+// far (the outer loop and the holes joined before) that lies left of M and that M sees: the
+// bridge crosses no loop edge and no earlier bridge, and leaves the vertex into the face (a
+// vertex that ends a bridge is in the face twice, once on each side of it).  Such a vertex
+// always exists, as the holes not joined yet lie right of M.
 function _hd_face(outer, holes) =
     let(order = [for (x = _hd_sort([for (k = [0:1:len(holes) - 1]) [min([for (p = holes[k][1]) p[0]]), k]])) x[1]],
         loops = concat([outer], holes),
         edges = [for (l = loops) let(m = len(l[0]))
                      [for (i = [0:m - 1]) let(j = (i + 1) % m) [l[0][i], l[0][j], l[1][i], l[1][j]]]],
         boxes = [for (l = loops) _hd_box(l[1])])
-    _hd_face_join([for (i = [0:len(outer[0]) - 1]) [outer[0][i], outer[1][i], false]], holes, order, 0, edges, boxes, []);
+    _hd_face_join([for (i = [0:len(outer[0]) - 1]) [outer[0][i], outer[1][i]]], holes, order, 0, edges, boxes, []);
 
 // Axis-aligned bounding box [[xmin, ymin], [xmax, ymax]] of 2D points.
 function _hd_box(pts) = [[min([for (p = pts) p[0]]), min([for (p = pts) p[1]])],
                          [max([for (p = pts) p[0]]), max([for (p = pts) p[1]])]];
 
-// Join holes[order[k]], holes[order[k + 1]], ... to the face seq = [[index, point, used], ...]
-// (used: the vertex ends a bridge, so it is in seq twice); bridges: the bridges so far as edges.
+// Join holes[order[k]], holes[order[k + 1]], ... to the face seq = [[index, point], ...];
+// bridges: the bridges so far as edges.
 function _hd_face_join(seq, holes, order, k, edges, boxes, bridges) =
     k == len(order) ? [for (e = seq) e[0]]
     : let(h = holes[order[k]], m = len(h[0]),
@@ -357,14 +358,13 @@ function _hd_face_join(seq, holes, order, k, edges, boxes, bridges) =
           lefts = [for (i = [0:m - 1]) if (xs[i] == xm) i],
           s = [for (i = lefts) if (h[1][i][1] == min([for (j = lefts) h[1][j][1]])) i][0],   // the lowest leftmost
           M = h[1][s],
-          cand = [for (c = [0:len(seq) - 1]) if (seq[c][1][0] < M[0] - 1e-9 && !seq[c][2]) c],
+          cand = [for (c = [0:len(seq) - 1]) if (seq[c][1][0] < M[0] - 1e-9) c],
           at = _hd_face_see(seq, cand, M, h[0][s], edges, boxes, bridges),
           T = seq[max(at, 0)])
       assert(at >= 0, "_hd_face(): a hole cannot be joined to the face (do two holes overlap?)")
       // ..., T, the hole clockwise from M round to M, T, ...
-      _hd_face_join(concat([for (i = [0:1:at - 1]) seq[i]], [[T[0], T[1], true]],
-                           [for (j = [0:m]) let(i = (s - j + m) % m) [h[0][i], h[1][i], j == 0 || j == m]],
-                           [[T[0], T[1], true]], [for (i = [at + 1:1:len(seq) - 1]) seq[i]]),
+      _hd_face_join(concat([for (i = [0:at]) seq[i]], [for (j = [0:m]) let(i = (s - j + m) % m) [h[0][i], h[1][i]]],
+                           [for (i = [at:len(seq) - 1]) seq[i]]),
                     holes, order, k + 1, edges, boxes, concat(bridges, [[h[0][s], T[0], M, T[1]]]));
 
 // Position in seq of the candidate (positions cand) nearest to M that M sees; -1 if none.
@@ -373,7 +373,10 @@ function _hd_face_see(seq, cand, M, iM, edges, boxes, bridges) =
     : let(d = [for (q = cand) norm(seq[q][1] - M)], dm = min(d),
           q = [for (i = [0:len(cand) - 1]) if (d[i] == dm) cand[i]][0],
           T = seq[q][1], iT = seq[q][0], lo = [min(M[0], T[0]), min(M[1], T[1])], hi = [max(M[0], T[0]), max(M[1], T[1])],
-          blocked = len([for (l = [0:len(edges) - 1])
+          n = len(seq), d1 = seq[(q + 1) % n][1] - T, d2 = seq[(q + n - 1) % n][1] - T, u = M - T,
+          inside = _hd_cross(d1, d2) > 0 ? _hd_cross(d1, u) > 0 && _hd_cross(u, d2) > 0   // the face's corner at T
+                                          : _hd_cross(d1, u) > 0 || _hd_cross(u, d2) > 0,
+          blocked = !inside ? 1 : len([for (l = [0:len(edges) - 1])
                              if (boxes[l][0][0] <= hi[0] + 1e-9 && boxes[l][1][0] >= lo[0] - 1e-9
                                  && boxes[l][0][1] <= hi[1] + 1e-9 && boxes[l][1][1] >= lo[1] - 1e-9)
                                  for (e = edges[l]) if (_hd_blocks(e, M, T, iM, iT)) 1])

@@ -1,0 +1,196 @@
+"""The kit's part modules (scad/housing.scad, scad/coupons.scad) as one polyhedron each, on their meshes.
+
+Each part exports with no WARNING/ERROR and trimesh finds it closed (watertight, consistently
+wound, no degenerate triangle) with the genus its through holes give; every flat face at the
+levels we know faces the right way; and its volume matches an independent calculation:
+
+* bodies of revolution from their (r, z) profile with shapely: a solid whose every ring is the
+  regular n-gon of circumradius r has the cross-section k (r_out^2 - r_in^2) at each height,
+  k = n/2 sin(2 pi / n), so its volume is 2 k times the profile's first moment about the axis,
+  ``n sin(2 pi / n) * area * centroid_r`` [mm^3] (Pappus with the n-gon's k for pi);
+* flat parts as outline areas (shapely) times heights, holes as regular polygons.
+
+_hd_face() (scad/_hd_common.scad), which joins a face's holes by bridges, is also run on random
+layouts of holes (rows at one height and columns at one x included, where the bridge search
+meets ties) and must give a closed plate of the area times the height.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from test_scad_parts import check_closed, check_flat_faces, circle, export, regular_area, rel
+
+shapely_geometry = pytest.importorskip("shapely.geometry")
+Polygon = shapely_geometry.Polygon
+
+ROOT = Path(__file__).resolve().parents[1]
+HOUSING = ROOT / "scad" / "housing.scad"
+COUPONS = ROOT / "scad" / "coupons.scad"
+COMMON = ROOT / "scad" / "_hd_common.scad"
+
+
+def frag(r: float, fa: float = 12.0, fs: float = 2.0) -> int:
+    """OpenSCAD's facet count of a circle of radius r with $fn = 0 (the defaults $fa = 12, $fs = 2)."""
+    return int(math.ceil(max(min(360.0 / fa, r * 2 * math.pi / fs), 5)))
+
+
+def revolved(profile, n: int) -> float:
+    """Volume of the profile [(r, z), ...] revolved with n-gon rings [mm^3]."""
+    p = Polygon(profile)
+    return n * math.sin(2 * math.pi / n) * p.area * p.centroid.x
+
+
+def test_housing(tmp_path):
+    fn = 96
+    o, tb, h, lb, lt, ld, holes, seat, sh, sw, lip, web = 130.3, 125.5, 83.3, 101.5, 73.5, 12, (12, 4, 115.3), 42.05, 7, 2.4, 38, 3
+    mesh, dt, _ = export(tmp_path, HOUSING, f"hd_housing({o}, {tb}, {h}, {lb}, {lt}, {ld}, [{holes[0]}, {holes[1]}, "
+                         f"{holes[2]}], {seat}, {sh}, {sw}, {lip}, {web}, $fn = {fn});", "housing")
+    check_closed(mesh, genus=1)                       # the blind insert holes add none
+    z0, cone = lt - ld, (tb - lb) / 2
+    check_flat_faces(mesh, up=(web, web + sh, z0, lt, h), down=(0.0,))
+    profile = [(lip / 2, 0), (o / 2, 0), (o / 2, h), (tb / 2, h), (tb / 2, lt), (lb / 2, lt), (lb / 2, z0),
+               (tb / 2, z0 - cone), (tb / 2, web), (seat / 2 + sw, web), (seat / 2 + sw, web + sh), (seat / 2, web + sh),
+               (seat / 2, web), (lip / 2, web)]
+    ref = revolved(profile, fn) - holes[0] * regular_area(holes[1] / 2, 24) * ld
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+    # the insert holes end on the ledge's lower face: 24 corners each there, at the hole's radius
+    v = mesh.vertices
+    for i in range(holes[0]):
+        a = 2 * math.pi * i / holes[0]
+        c = holes[2] / 2 * np.array([math.cos(a), math.sin(a)])
+        at = np.isclose(v[:, 2], z0, atol=1e-5) & np.isclose(np.hypot(*(v[:, :2] - c).T), holes[1] / 2, atol=1e-4)
+        assert at.sum() == 24, (i, at.sum())
+    print(f"\nhd_housing: {dt:.2f} s, {len(mesh.faces)} triangles")
+
+
+@pytest.mark.parametrize("motor", [(31, 3.4), (0, 0)], ids=["nema17", "hand-crank"])
+@pytest.mark.parametrize("grip", [4, 0])
+def test_motor_mount(tmp_path, motor, grip):
+    fn = 96
+    o, t, pilot, holes, sb, sk, gb = 135.3, 5, 22.4, (12, 3.4, 115.3), 120.3, 7, 130.5
+    mesh, _, _ = export(tmp_path, HOUSING, f"hd_motor_mount({o}, {t}, {pilot}, [{motor[0]}, {motor[1]}], "
+                        f"[{holes[0]}, {holes[1]}, {holes[2]}], {sb}, {sk}, {gb}, {grip}, $fn = {fn});", "mount")
+    nm = 4 if motor[0] else 0
+    check_closed(mesh, genus=1 + nm + holes[0])
+    top = t + sk + grip
+    check_flat_faces(mesh, up=(t, t + sk, top), down=(0.0,))   # t + sk: the skirt's face under the grip
+    skirt = [(sb / 2, t), (o / 2, t), (o / 2, top), (gb / 2, top), (gb / 2, t + sk), (sb / 2, t + sk)]
+    plate = (regular_area(o / 2, fn) - regular_area(pilot / 2, fn) - nm * regular_area(motor[1] / 2, 24)
+             - holes[0] * regular_area(holes[1] / 2, 24))
+    ref = plate * t + revolved(skirt, fn)
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+
+
+@pytest.mark.parametrize("journal, load", [(29.95, (4, 4, 47.6)), (50, (4, 4, 40))], ids=["through", "capped"])
+def test_output_hub(tmp_path, journal, load):
+    fn = 64
+    disc, lt, jh, hub, nut, bore = 55.2, 6, 14, (6, 3.4, 22.5), 5.7, 5.15
+    mesh, _, _ = export(tmp_path, HOUSING, f"hd_output_hub({disc}, {lt}, {journal}, {jh}, [{hub[0]}, {hub[1]}, {hub[2]}], "
+                        f"{nut}, [{load[0]}, {load[1]}, {load[2]}], bore = {bore}, $fn = {fn});", "hub")
+    capped = load[2] / 2 < journal / 2
+    check_closed(mesh, genus=1 + hub[0] + (0 if capped else load[0]))
+    check_flat_faces(mesh, up=(lt + jh,), down=(0.0,))
+    # at z = lt the nut pockets' ceilings (and the capped load holes') face the bed, the disc's top face up
+    v = mesh.vertices[mesh.faces]
+    at = (np.ptp(v[:, :, 2], axis=1) < 1e-6) & np.isclose(v[:, 0, 2], lt, atol=1e-5)
+    mid = v[at].mean(axis=1)[:, :2]
+    under = np.hypot(*mid.T) < journal / 2
+    assert np.all(mesh.face_normals[at][under, 2] < -0.99) and np.all(mesh.face_normals[at][~under, 2] > 0.99)
+    assert under.sum() > 0 and (capped or (~under).sum() > 0)
+    hexagon = 1.5 * math.sqrt(3) * (nut / math.sqrt(3)) ** 2
+    a_load = load[0] * regular_area(load[1] / 2, 24)
+    ref = ((regular_area(disc / 2, fn) - regular_area(bore / 2, fn) - hub[0] * hexagon - a_load) * lt
+           + (regular_area(journal / 2, fn) - regular_area(bore / 2, fn) - hub[0] * regular_area(hub[1] / 2, 24)) * jh)
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+
+
+def _notched(lo, hi, notch):
+    h = math.sqrt(0.5)
+    return Polygon([lo, (notch - h, lo[1]), (notch, lo[1] + h), (notch + h, lo[1]), (hi[0], lo[1]), hi, (lo[0], hi[1])])
+
+
+def test_coupon_bearing(tmp_path):
+    fn, seats, journals, t, jh = 48, (21.95, 22.05, 22.15), (7.85, 7.95, 8.05), 5, 6
+    mesh, _, _ = export(tmp_path, COUPONS, f"hd_coupon_bearing({list(seats)}, {list(journals)}, {t}, {jh}, $fn = {fn});",
+                        "coupon_bearing")
+    check_closed(mesh, genus=len(seats))
+    check_flat_faces(mesh, up=(t, t + jh), down=(0.0,))
+    n, pitch, row = len(seats), max(seats) + 4, max(journals) + 6
+    plate = _notched((-pitch / 2, -row), (n * pitch - pitch / 2, pitch), (n // 2) * pitch)
+    for i, d in enumerate(seats):
+        plate = plate.difference(Polygon(circle(d / 2, fn, (i * pitch, pitch / 2))))
+    ref = plate.area * t + sum(regular_area(d / 2, fn) for d in journals) * jh
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+
+
+def test_coupon_screw(tmp_path):
+    fn, holes, nuts, t, nd = 32, (3.3, 3.4, 3.5), (5.6, 5.7, 5.8), 5, 2.6
+    mesh, _, _ = export(tmp_path, COUPONS, f"hd_coupon_screw({list(holes)}, {list(nuts)}, {t}, {nd}, $fn = {fn});",
+                        "coupon_screw")
+    check_closed(mesh, genus=len(holes))
+    check_flat_faces(mesh, up=(t,), down=(0.0, nd))     # the traps' ceilings face the bed
+    n, pitch = len(holes), max(nuts) + 5
+    plate = _notched((-pitch / 2, -pitch / 2), (n * pitch - pitch / 2, pitch / 2), (n // 2) * pitch)
+    ref = (plate.area - sum(1.5 * math.sqrt(3) * (f / math.sqrt(3)) ** 2 for f in nuts)) * nd \
+        + (plate.area - sum(regular_area(d / 2, fn) for d in holes)) * (t - nd)
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+
+
+KIT_BAD = [
+    (HOUSING, "hd_output_hub(55.2, 6, 29.95, 14, [6, 6, 22.5], 5.7, [4, 4, 47.6]);", "must be smaller than the nut pockets"),
+    (HOUSING, "hd_output_hub(55.2, 6, 40, 14, [6, 3.4, 22.5], 5.7, [4, 4, 40]);", "wholly outside the journal"),
+    (COUPONS, "hd_coupon_screw([3.3, 6, 3.5], [5.6, 5.7, 5.8], 5, 2.6);", "smaller than its nut trap"),
+    (HOUSING, "hd_housing(130.3, 125.5, 83.3, 101.5, 73.5, 12, [12, 4, 100], 42.05, 7, 2.4, 38, 3);", "must lie in the ledge"),
+]
+
+
+@pytest.mark.parametrize("lib, body, message", KIT_BAD, ids=[m for _, _, m in KIT_BAD])
+def test_kit_bad_input_stops_with_message(tmp_path, lib, body, message):
+    from test_scad_parts import test_bad_input_stops_with_message
+    test_bad_input_stops_with_message(tmp_path, lib, body, message)
+
+
+def _random_holes(seed: int, count: int):
+    """Disjoint circles (centre, radius, facets, start angle) inside a 50 mm radius, some in rows and columns."""
+    rng = random.Random(seed)
+    out = []
+    while len(out) < count:
+        r = rng.uniform(1.0, 6.0)
+        if out and rng.random() < 0.4:      # share a y (a row) or an x (a column) with an earlier hole
+            c0 = rng.choice(out)[0]
+            c = (rng.uniform(-42, 42), c0[1]) if rng.random() < 0.5 else (c0[0], rng.uniform(-42, 42))
+        else:
+            c = (rng.uniform(-42, 42), rng.uniform(-42, 42))
+        if math.hypot(*c) + r > 48 or any(math.dist(c, q) < r + s + 0.5 for q, s, _, _ in out):
+            continue
+        out.append((c, r, rng.choice([5, 6, 8, 24, 31]), rng.choice([0.0, 30.0, 45.0, rng.uniform(0, 360)])))
+    return out
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4])
+def test_face_with_random_holes(tmp_path, seed):
+    holes = _random_holes(seed, 18)
+    fn, t = 64, 3.0
+    hs = ", ".join(f"_hd_circle_pts({r!r}, {n}, [{c[0]!r}, {c[1]!r}], {a!r})" for c, r, n, a in holes)
+    body = f"""
+holes = [{hs}];
+outer = _hd_circle_pts(50, {fn});
+rings = concat([[outer, 0], [outer, {t}]], [for (h = holes) each [[h, 0], [h, {t}]]]);
+off = _hd_offsets([for (r = rings) r[0]]);
+loop = function(r) _hd_ring_loop(rings, off, r);
+nh = len(holes);
+_hd_polyhedron(rings, concat(
+    [_hd_flip(_hd_face(loop(0), [for (j = [0:nh - 1]) loop(2 + 2 * j)])), _hd_face(loop(1), [for (j = [0:nh - 1]) loop(3 + 2 * j)])],
+    _hd_wall(off[0], off[1], {fn}), [for (j = [0:nh - 1]) each _hd_wall(off[2 + 2 * j], off[3 + 2 * j], len(holes[j]), hole=true)]));
+"""
+    mesh, _, _ = export(tmp_path, COMMON, body, f"face{seed}")
+    check_closed(mesh, genus=len(holes))
+    check_flat_faces(mesh, up=(t,), down=(0.0,))
+    ref = (regular_area(50, fn) - sum(regular_area(r, n) for _, r, n, _ in holes)) * t
+    assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
