@@ -304,7 +304,7 @@ def check_fits(k: HousingKit, model: GearModel) -> None:
                             f"allowed: a narrower rim, or a smaller printing.screw")
     if k.motor_holes[0] and not k.motor_holes[0] / math.sqrt(2) - 0.5 * k.motor_holes[1] > 0.5 * k.pilot:
         raise GeometryError("wave_generator.shaft: the motor's screw holes reach its pilot hole")
-    # hd_output_hub() (scad/housing.scad) asserts these three; the same limits here, on the user's fields.
+    # hd_output_hub() (scad/housing.scad) asserts these four; the same limits here, on the user's fields.
     screw = model.gear_set["printing.screw"]
     pocket = 0.5 * k.hub_bolts[2] + k.nut_flats / math.sqrt(3)   # the nut pockets' outer corners
     if not pocket < 0.5 * k.journal:
@@ -317,6 +317,12 @@ def check_fits(k: HousingKit, model: GearModel) -> None:
                             f"({k.load_bolts[1]:g} mm on the {k.load_bolts[2]:g} mm circle) do not fit between the "
                             f"nut pockets and the {k.load_disc:g} mm load disc's edge; allowed: a smaller "
                             f"printing.screw, or a larger gear")
+    # hd_output_hub() builds a load hole through the disc beside the journal or blind under it, not across its edge
+    if not (0.5 * (k.load_bolts[2] - k.load_bolts[1]) > 0.5 * k.journal
+            or 0.5 * (k.load_bolts[2] + k.load_bolts[1]) < 0.5 * k.journal):
+        raise GeometryError(f"printing.screw: the output hub's {k.load_bolts[0]} load bolt holes ({k.load_bolts[1]:g} mm "
+                            f"on the {k.load_bolts[2]:g} mm circle) cross the edge of its {k.journal:g} mm journal; "
+                            f"allowed: a smaller printing.screw, or a larger gear")
     if not 0.5 * k.centre_bore < 0.5 * k.hub_bolts[2] - k.nut_flats / math.sqrt(3):
         raise GeometryError(f"wave_generator.shaft_size: the output hub's {k.centre_bore:g} mm centre bore reaches the "
                             f"{screw} nut pockets on the {k.hub_bolts[2]:g} mm circle; allowed: a smaller input")

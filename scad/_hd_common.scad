@@ -317,10 +317,11 @@ module _hd_layer_stack_(layers, hole) {
 
 
 // =============================================================================================
-// Kit parts as one polyhedron (housing.scad, coupons.scad).  The housing, motor mount, output
-// hub and coupons have flat faces pierced by many off-axis holes (inserts, bolts, nut pockets,
-// seats); each such face is ONE face polygon whose holes are bridged in automatically (below),
-// and the parts' bodies of revolution are built ring by ring, with rotate_extrude()'s points.
+// Kit parts as one polyhedron (housing.scad and coupons.scad include this file too, from their
+// own folder).  The housing, motor mount, output hub and coupons have flat faces pierced by
+// many off-axis holes (inserts, bolts, nut pockets, seats); each such face is ONE face polygon
+// whose holes are bridged in automatically (_hd_face()), and the parts' bodies of revolution
+// are built ring by ring at rotate_extrude()'s points (_hd_revolve_rings()).
 
 // A loop of ring r as [global indices, its 2D points]: what _hd_face() takes.  off = _hd_offsets().
 function _hd_ring_loop(rings, off, r) = [[for (i = [0:len(rings[r][0]) - 1]) off[r] + i], rings[r][0]];

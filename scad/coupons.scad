@@ -6,8 +6,10 @@
 //   the printing.* allowance that fits their printer (docs/printing.md says
 //   which coupon sets which field).  The variants run left to right from the
 //   tightest to the loosest; the kit's own size is marked by a notch in the
-//   plate's front edge.  Each coupon is one linear_extrude() of a 2D shape, or
-//   two joined (one 3D union).  Lengths in mm.
+//   plate's front edge.  Each coupon is one linear_extrude() of a 2D shape
+//   (the plate, the bores) or one polyhedron() where its holes step (the
+//   pegs on the bearing coupon, the screw coupon's nut traps): no CGAL 3D
+//   boolean.  Lengths in mm.
 // Includes:
 //   include <coupons.scad>
 // FileGroup: hdgear
@@ -59,7 +61,7 @@ module hd_coupon_plate(pitch, count, thickness, width) {
 //   first) in a row, and beside them (in a second row) one journal peg per
 //   entry of `journals`, `journal_height` high.  Push the bearing into each
 //   seat and onto each peg: the kit's fit is the one that holds it firmly by
-//   hand.  One plate extrusion joined to one extrusion of the pegs.
+//   hand.  One polyhedron (the plate with the seat holes, the pegs on it).
 // Arguments:
 //   seats = seat diameters [mm].
 //   journals = journal (peg) diameters [mm].
@@ -100,8 +102,9 @@ module hd_coupon_bearing(seats, journals, thickness, journal_height) {
 // Description:
 //   A plate with one clearance hole per entry of `holes` and under each a
 //   hexagonal nut trap of the matching `nut_flats` (across flats), `nut_depth`
-//   deep, open on the bed face, as in the kit's output hub.  The screw should
-//   pass freely; the nut should press in and not turn.
+//   deep, open on the bed face, as in the kit's output hub (each hole smaller
+//   than its trap).  The screw should pass freely; the nut should press in
+//   and not turn.  One polyhedron.
 // Arguments:
 //   holes = hole diameters [mm].
 //   nut_flats = nut trap sizes across flats [mm], one per hole.

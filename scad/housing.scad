@@ -12,9 +12,13 @@
 //   holds the output bearing's seat; the motor mount's skirt grips the
 //   housing tube's outside and its plate takes the motor's pilot boss.
 //   .
-//   Render cost (CGAL, OpenSCAD 2021.01): each part is at most one
-//   rotate_extrude() or linear_extrude() of a 2D shape joined to one more
-//   extrusion (one 3D union), well under 3 s.  Lengths in mm.
+//   Render cost (OpenSCAD 2021.01): no CGAL 3D boolean.  The housing, the
+//   motor mount and the output hub are each one polyhedron() (the rings of
+//   their bodies of revolution at rotate_extrude()'s points, and each flat
+//   face with its holes one face polygon, _hd_face() in _hd_common.scad);
+//   the bearing spacer is one linear_extrude().  Each renders within 2x of
+//   the same mesh written out literally, under 0.1 s for the demo (make
+//   bench).  Lengths in mm.
 // Includes:
 //   include <housing.scad>
 // FileGroup: hdgear
@@ -43,7 +47,10 @@ include <_hd_common.scad>
 //   `ledge_bore`) carries the circular spline, which stands on it inside the
 //   tube (the tube bore centres it); a 45 degree cone under the ledge
 //   supports it in print.  The ledge has blind holes from its top face for
-//   heat-set inserts, `bolt_holes` = [count, diameter, circle_diameter].
+//   heat-set inserts, `bolt_holes` = [count, diameter, circle_diameter]
+//   (24-gons), as deep as the ledge.  One polyhedron: the profile's rings
+//   at rotate_extrude()'s points, the ledge's top face one polygon round its
+//   bore and the holes.
 //   Prints web down without supports.
 // Arguments:
 //   outside = outside diameter of the tube and the web [mm].
@@ -122,8 +129,9 @@ module hd_housing(outside, tube_bore, height, ledge_bore, ledge_top, ledge_depth
 //   in print) a skirt: a ring of bore `skirt_bore`, `skirt_height` high, that
 //   presses on the circular spline's outer rim, then a ring of bore
 //   `grip_bore`, `grip` high, that reaches down over the housing tube's
-//   outside and centres the plate on it.  One body of revolution joined to
-//   one extrusion.
+//   outside and centres the plate on it.  One polyhedron: the body of
+//   revolution's rings, the plate's two faces each one polygon round its
+//   holes, and the holes' walls.
 // Arguments:
 //   outside = outside diameter [mm].
 //   plate = plate thickness [mm].
@@ -191,8 +199,13 @@ module hd_motor_mount(outside, plate, pilot, motor_holes, bolt_holes, skirt_bore
 //   `journal_height` high) that fits the output bearing's bore and carries
 //   the flexspline's hub on its top face, with the hub bolts' round holes
 //   (`hub_bolts` = [count, diameter, circle_diameter]).  The nuts are pulled
-//   up against the journal's lower face.  Optional centre `bore` for an
-//   output shaft.
+//   up against the journal's lower face: the pockets are `load_thickness`
+//   deep and the hub bolt holes must be smaller than them.  Each load bolt
+//   hole lies wholly outside the journal's edge (through the disc) or wholly
+//   under it (blind, capped by the journal).  Optional centre `bore` for an
+//   output shaft.  One polyhedron: the load face, the disc's top face, the
+//   pockets' ceilings and the journal's top face each one polygon round its
+//   holes.
 // Arguments:
 //   load_disc = load disc diameter [mm].
 //   load_thickness = load disc thickness [mm], more than a nut's height.
