@@ -12,13 +12,15 @@ levels we know faces the right way; and its volume matches an independent calcul
 
 _hd_face() (scad/_hd_common.scad), which joins a face's holes by bridges, is also run on random
 layouts of holes (rows at one height and columns at one x included, where the bridge search
-meets ties) and must give a closed plate of the area times the height.
+meets ties) and must give a closed plate of the area times the height. And coupon_teeth.scad's
+flexspline sector, cut from the 7 teeth round it, is the same mesh as when cut from the whole ring.
 """
 
 from __future__ import annotations
 
 import math
 import random
+import re
 from pathlib import Path
 
 import numpy as np
@@ -194,3 +196,23 @@ _hd_polyhedron(rings, concat(
     check_flat_faces(mesh, up=(t,), down=(0.0,))
     ref = (regular_area(50, fn) - sum(regular_area(r, n) for _, r, n, _ in holes)) * t
     assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
+
+
+def test_coupon_teeth_sector_is_the_whole_rings(tmp_path):
+    """coupon_teeth.scad builds the flexspline sector from the 7 teeth round it: the same mesh as from the whole ring."""
+    from generator.config import load_config
+    from generator.emit.scad import emit
+    from generator.model import build_model
+    trimesh = pytest.importorskip("trimesh")
+    from openscad_util import render
+    emit(build_model(load_config(ROOT / "examples" / "demo.toml")), tmp_path)
+    src = (tmp_path / "coupon_teeth.scad").read_text()
+    whole, n = re.subn(r"^flex_teeth_near_x = .*?;$", "flex_teeth_near_x = hd_tooth_ring_points(hd_tooth_profile, flex_round);",
+                       src, count=1, flags=re.M | re.S)
+    assert n == 1
+    (tmp_path / "whole.scad").write_text(whole)
+    render(tmp_path / "coupon_teeth.scad", tmp_path / "near.stl")
+    render(tmp_path / "whole.scad", tmp_path / "whole.stl")
+    near, ring = trimesh.load(tmp_path / "near.stl"), trimesh.load(tmp_path / "whole.stl")
+    assert near.is_watertight and len(near.faces) == len(ring.faces)
+    assert np.allclose(np.sort(near.vertices, axis=0), np.sort(ring.vertices, axis=0), atol=1e-9)
