@@ -403,3 +403,11 @@ function _hd_revolve_rings(profile, n) = [for (p = profile) [_hd_circle_pts(p[0]
 
 // A chain of points without consecutive repeats (a zero-height step of a profile).
 function _hd_chain(l) = [for (i = [0:len(l) - 1]) if (i == 0 || norm(l[i] - l[i - 1]) > 1e-9) l[i]];
+
+// Are the circles [[centre, radius], ...] pairwise apart (by more than 1e-6 mm) and all inside
+// the circle of radius r_max about the origin?  (A face polygon of _hd_face() needs disjoint holes.)
+function _hd_circles_apart(circles, r_max) =
+    let(n = len(circles))
+    len([for (c = circles) if (norm(c[0]) + c[1] >= r_max) 1]) == 0
+    && len([for (i = [0:1:n - 2], j = [i + 1:1:n - 1])
+                if (norm(circles[i][0] - circles[j][0]) <= circles[i][1] + circles[j][1] + 1e-6) 1]) == 0;

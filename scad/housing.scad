@@ -85,6 +85,8 @@ module hd_housing(outside, tube_bore, height, ledge_bore, ledge_top, ledge_depth
                 && bolt_holes[2] / 2 - bolt_holes[1] / 2 > ledge_bore / 2
                 && bolt_holes[2] / 2 + bolt_holes[1] / 2 < tube_bore / 2,
                 str(who, ": bolt_holes [count, diameter, circle_diameter] must lie in the ledge, got ", bolt_holes))
+         assert(bolt_holes[0] == 1 || bolt_holes[2] * sin(180 / bolt_holes[0]) > bolt_holes[1],
+                str(who, ": the insert holes overlap: use fewer or smaller ones, got ", bolt_holes))
          true;
     ro = outside / 2;
     rt = tube_bore / 2;
@@ -156,6 +158,15 @@ module hd_motor_mount(outside, plate, pilot, motor_holes, bolt_holes, skirt_bore
                 && (motor_holes[0] == 0 || motor_holes[0] / sqrt(2) - motor_holes[1] / 2 > pilot / 2),
                 str(who, ": motor_holes must be [square, diameter] clear of the pilot hole, got ", motor_holes))
          true;
+    // every hole through the plate lies inside the skirt and apart from the others (one face round them)
+    ok2 = assert(_hd_circles_apart(concat([[[0, 0], pilot / 2]],
+                                          motor_holes[0] > 0 ? [for (x = [-1, 1], y = [-1, 1])
+                                                                   [motor_holes[0] / 2 * [x, y], motor_holes[1] / 2]] : [],
+                                          [for (i = [0:bolt_holes[0] - 1]) let(a = 360 * i / bolt_holes[0])
+                                              [bolt_holes[2] / 2 * [cos(a), sin(a)], bolt_holes[1] / 2]]), skirt_bore / 2),
+                 str(who, ": the pilot, motor and bolt holes must not overlap and must lie inside skirt_bore (",
+                     skirt_bore, ")"))
+          true;
     // The outside and the skirt as a body of revolution, counter-clockwise in (r, z) from the
     // plate's bottom face round to its top face; those two faces carry the holes.
     top = plate + skirt_height + grip;
@@ -234,6 +245,10 @@ module hd_output_hub(load_disc, load_thickness, journal, journal_height, hub_bol
                                                " mm) must be smaller than the nut pockets (", nut_flats, " mm across flats)"))
           assert(load_bolts[2] / 2 - load_bolts[1] / 2 > journal / 2 || load_bolts[2] / 2 + load_bolts[1] / 2 < journal / 2,
                  str(who, ": the load bolt holes must lie wholly outside the journal's edge or wholly under it"))
+          assert(hub_bolts[0] == 1 || hub_bolts[2] * sin(180 / hub_bolts[0]) > 2 * nut_flats / sqrt(3),
+                 str(who, ": the nut pockets overlap: use fewer hub bolts or smaller nuts"))
+          assert(load_bolts[0] == 1 || load_bolts[2] * sin(180 / load_bolts[0]) > load_bolts[1],
+                 str(who, ": the load bolt holes overlap: use fewer or smaller ones"))
           true;
     lt = load_thickness;
     zt = load_thickness + journal_height;

@@ -149,6 +149,12 @@ KIT_BAD = [
     (HOUSING, "hd_output_hub(55.2, 6, 40, 14, [6, 3.4, 22.5], 5.7, [4, 4, 40]);", "wholly outside the journal"),
     (COUPONS, "hd_coupon_screw([3.3, 6, 3.5], [5.6, 5.7, 5.8], 5, 2.6);", "smaller than its nut trap"),
     (HOUSING, "hd_housing(130.3, 125.5, 83.3, 101.5, 73.5, 12, [12, 4, 100], 42.05, 7, 2.4, 38, 3);", "must lie in the ledge"),
+    (HOUSING, "hd_housing(130.3, 125.5, 83.3, 101.5, 73.5, 12, [48, 8, 115.3], 42.05, 7, 2.4, 38, 3);",
+     "the insert holes overlap"),
+    (HOUSING, "hd_motor_mount(135.3, 5, 22.4, [31, 3.4], [8, 3.4, 44], 120.3, 7, 130.5, 4);",
+     "must not overlap and must lie inside skirt_bore"),
+    (HOUSING, "hd_output_hub(55.2, 6, 29.95, 14, [12, 3.4, 22.5], 5.7, [4, 4, 47.6]);", "the nut pockets overlap"),
+    (HOUSING, "hd_output_hub(55.2, 6, 29.95, 14, [6, 3.4, 22.5], 5.7, [40, 4, 47.6]);", "the load bolt holes overlap"),
 ]
 
 
