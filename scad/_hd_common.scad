@@ -380,7 +380,10 @@ function _hd_face_see(seq, cand, M, iM, edges, boxes, bridges) =
           blocked = !inside ? 1 : len([for (l = [0:len(edges) - 1])
                              if (boxes[l][0][0] <= hi[0] + 1e-9 && boxes[l][1][0] >= lo[0] - 1e-9
                                  && boxes[l][0][1] <= hi[1] + 1e-9 && boxes[l][1][1] >= lo[1] - 1e-9)
-                                 for (e = edges[l]) if (_hd_blocks(e, M, T, iM, iT)) 1])
+                                 for (e = edges[l])   // (the box test inline: a function call costs more)
+                                     if (max(e[2][0], e[3][0]) >= lo[0] - 1e-9 && min(e[2][0], e[3][0]) <= hi[0] + 1e-9
+                                         && max(e[2][1], e[3][1]) >= lo[1] - 1e-9 && min(e[2][1], e[3][1]) <= hi[1] + 1e-9
+                                         && _hd_blocks(e, M, T, iM, iT)) 1])
                     + len([for (e = bridges) if (_hd_blocks(e, M, T, iM, iT)) 1]))
       blocked == 0 ? q : _hd_face_see(seq, [for (c = cand) if (c != q) c], M, iM, edges, boxes, bridges);
 
