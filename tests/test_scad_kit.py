@@ -204,18 +204,31 @@ _hd_polyhedron(rings, concat(
     assert rel(mesh.volume, ref) < 1e-6, (mesh.volume, ref)
 
 
-def test_coupon_teeth_sector_is_the_whole_rings(tmp_path):
-    """coupon_teeth.scad builds the flexspline sector from the 7 teeth round it: the same mesh as from the whole ring."""
+@pytest.mark.parametrize("sets", [[], ["flexspline.profile=double-arc"]], ids=["involute", "conjugate"])
+def test_coupon_teeth_sectors_are_the_whole_rings(tmp_path, sets):
+    """coupon_teeth.scad cuts its sectors from the 7 teeth (or tooth spaces) round them: the same mesh as when cut
+    from the whole flexspline ring and from hd_circular_spline2d()'s whole ring, for an involute circular spline
+    and a conjugate one (space_profile)."""
     from generator.config import load_config
     from generator.emit.scad import emit
     from generator.model import build_model
     trimesh = pytest.importorskip("trimesh")
     from openscad_util import render
-    emit(build_model(load_config(ROOT / "examples" / "demo.toml")), tmp_path)
+    model = build_model(load_config(ROOT / "examples" / "demo.toml", sets))
+    assert (model.cs_space is None) == (not sets)
+    emit(model, tmp_path)
     src = (tmp_path / "coupon_teeth.scad").read_text()
-    whole, n = re.subn(r"^flex_teeth_near_x = .*?;$", "flex_teeth_near_x = hd_tooth_ring_points(hd_tooth_profile, flex_round);",
-                       src, count=1, flags=re.M | re.S)
-    assert n == 1
+    whole, n1 = re.subn(r"^flex_teeth_near_x = .*?;$", "flex_teeth_near_x = hd_tooth_ring_points(hd_tooth_profile, flex_round);",
+                        src, count=1, flags=re.M | re.S)
+    clearance = None if sets else re.search(r"hd_circ_profile_shift, b,\s*([0-9.]+), flank_steps", src).group(1)
+    cs = ("hd_circular_spline2d(mod = hd_mod, teeth = hd_circ_teeth, backlash = backlash[i], rim_width = rim_width, "
+          "flank_steps = flank_steps, space_profile = hd_circ_space);" if sets else
+          "hd_circular_spline2d(mod = hd_mod, teeth = hd_circ_teeth, pressure_angle = hd_pressure_angle, "
+          f"profile_shift = hd_circ_profile_shift, backlash = backlash[i], clearance = {clearance}, "
+          "rim_width = rim_width, flank_steps = flank_steps);")
+    whole, n2 = re.subn(r"difference\(\) \{   // hd_circular_spline2d\(\).*?\n            \}\n", cs + "\n", whole,
+                        count=1, flags=re.S)
+    assert n1 == 1 and n2 == 1, (n1, n2)
     (tmp_path / "whole.scad").write_text(whole)
     render(tmp_path / "coupon_teeth.scad", tmp_path / "near.stl")
     render(tmp_path / "whole.scad", tmp_path / "whole.stl")
