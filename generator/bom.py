@@ -95,23 +95,13 @@ def _bom_rows(model: GearModel) -> list[dict]:
              "upright, 3 or more perimeters so the wall under the teeth is solid"),
         _row("print", "circular spline", 1, f"circular_spline.stl, {RIGID}", "the fixed ring with the inner teeth "
              "and the mounting holes; print flat"),
-        _row("print", "wave generator", 1, f"wave_generator.stl, {RIGID}",
-             {"cam": "the cam; print flat", "rollers": "the roller carrier; print plate down",
-              "disks": "the eccentric hub; print upright"}[wp.kind]),
+        _row("print", "wave generator", 1, f"wave_generator.stl, {RIGID}", wp.hardware.print_use),
         _row("print", "output flange", 1, f"output_flange.stl, {RIGID}", "bolted under the flexspline's hub; "
              "print nut traps down"),
         _row("print", "spacer", 1, f"spacer.stl, {RIGID}", "holds the wave generator in the tooth ring's plane; "
              "print upright"),
     ]
-    if wp.bearing is not None:
-        n = len(wp.centers)
-        what = "rollers" if wp.kind == "rollers" else "disks"
-        rows.append(_row("buy", f"ball bearing {wp.bearing.name}", n,
-                         f"{wp.bearing.bore:g} x {wp.bearing.outside:g} x {wp.bearing.width:g} mm, -ZZ or -2RS",
-                         f"the wave generator's {what}: their outer races roll on the flexspline's inner wall"))
-    elif wp.kind == "disks":
-        rows.append(_row("buy", "bearing (custom)", 2, f"outside {2 * wp.radius:.2f} mm",
-                         "the dual-disk's disks (no standard bearing is set: wave_generator.disk_bearing)"))
+    rows += [_row(**r) for r in wp.hardware.bom_rows(wp)]   # the wave generator's bearings, by its hardware kind
     grip = cup.hub_thickness + kit.flange_thickness - kit.nut_depth
     L = screw_length(grip, screw.nut_height)
     rows.append(_row("buy", f"socket head cap screw {screw.name} x {L}", cup.bolts[0], "ISO 4762 / DIN 912",

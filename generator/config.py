@@ -21,22 +21,10 @@ from typing import Any, Callable
 from .errors import ConfigError  # noqa: F401 (re-exported)
 from .bearings import SCREWS
 from .profiles import CIRCULAR_SPLINE_PROFILES, FLEXSPLINE_PROFILES
-from .wave import DUAL_DISK_WRAP_LIMIT, FOUR_ROLLER_BETA_LIMIT, FOUR_ROLLER_W0_MAX_LIMIT, WAVE_TYPES, WaveGenerator, make_wave
+from .wave_generators import (BETA_MAX_DEG, BETA_POLE_DEG, BETA_W0_MAX_DEG, KINDS,  # noqa: F401 (re-exported)
+                              WRAP_MAX_DEG, WaveGenerator, make_wave, registry, wave_classes, wave_types)
 
 
-#: The four-roller formula's pole is at A(beta) = 4/pi (43.891 deg), but from tan(beta) = pi/2 - beta
-#: (40.709 deg) on, w0 is no longer the largest deformation (the major axis becomes a local minimum),
-#: so the valid range ends there (docs/wave-generators.md).
-BETA_POLE_DEG = math.degrees(FOUR_ROLLER_BETA_LIMIT)
-BETA_W0_MAX_DEG = math.degrees(FOUR_ROLLER_W0_MAX_LIMIT)   # 40.706516... deg
-#: The roller angle limit that is checked and printed: the exact one rounded down to 4 decimals
-#: (40.7065), so the message states the very number the check applies.
-BETA_MAX_DEG = math.floor(BETA_W0_MAX_DEG * 1e4) / 1e4
-#: The dual-disk formula's normaliser A1 - B1 vanishes like (pi/2 - C)^3 at C = 90 deg, so its
-#: rounding error grows as 1e-16 / (pi/2 - C)^3: 1e-12 at 85 deg, 1.5e-4 at 89.99 deg. 85 deg is
-#: the largest wrap angle whose w(theta) is still exact to 1e-12 (docs/wave-generators.md).
-WRAP_MAX_DEG = 85.0
-del DUAL_DISK_WRAP_LIMIT
 #: Input shaft types of the wave generator.
 SHAFT_TYPES = ("d-shaft", "round", "hex")
 SCREW_NAMES = tuple(SCREWS)
@@ -170,33 +158,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "addendum": Field(float, 0.9, _num(0, 2, True, False), doc="tip above the reference circle / m, below 2 k n"),
         "dedendum": Field(float, 0.9, _num(0, 2, True, False), doc="root below the reference circle / m, below 2 k n"),
     },
-    "wave_generator": {
-        "type": Field(str, None, lambda v: v in WAVE_TYPES, ", ".join(WAVE_TYPES)),
-        "max_deformation": Field(float, None, _num(0, None, unit="mm"), note=" and below 10% of neutral_radius"),
-        "roller_angle": Field(float, 30.0, _num(0, BETA_MAX_DEG, False, True, "deg"),
-                              note=f" (just beyond it w0 stops being the largest deformation; the "
-                                   f"formula's pole is at {BETA_POLE_DEG:.3f})"),
-        "wrap_angle": Field((float, str), 30.0, None, "0 to 85 deg, or \"auto\"",
-                            doc="C (dual-disk); \"auto\": the wrap angle the disk_bearing's outside diameter "
-                                "gives (the disk of a real bearing has one size, so it fixes C); for the other "
-                                "types, where no angle fits that bearing, 30"),
-        "roller_bearing": Field((str, int), "auto", None, "a bearing name from generator.bearings (e.g. 608, 625, "
-                                "MR85) or \"auto\"",
-                                doc="rollers of the four- and two-roller types; \"auto\": the first of 608, 626, "
-                                    "625, 688, 624, 623, MR105, MR85, MR74, MR63 that fits"),
-        "disk_bearing": Field((str, int), "none", None, "a bearing name from generator.bearings (e.g. 6814) or \"none\"",
-                              doc="the two disks of the dual-disk type; \"none\": disks of the theory's diameter "
-                                  "(machined, or a custom thin-section bearing)"),
-        "race_gap": Field(float, 0.1, _num(0, 3, False, True, "mm"),
-                          doc="cams: radial gap between the cam and the flexspline's inner wall (a greased "
-                              "sliding fit for a printed cam, or the radial section of a flexible bearing)"),
-        "shaft": Field(str, "d-shaft", lambda v: v in SHAFT_TYPES, ", ".join(SHAFT_TYPES),
-                       doc="input: a motor's D-shaft, a round shaft, or a hex socket for a hand crank (hex key)"),
-        "shaft_size": Field(float, 5.0, _num(1, 40, False, False, "mm"),
-                            doc="shaft diameter, or the hex's size across flats"),
-        "shaft_flat": Field(float, 0.5, _num(0, 10, False, False, "mm"), note=", less than half the shaft",
-                            doc="depth of a D-shaft's flat (NEMA 17 steppers: 0.5 mm, i.e. 4.5 mm across it)"),
-    },
+    "wave_generator": {},   # built from the registry of types: _wave_section()
     "printing": {
         "nozzle": Field(float, 0.4, _num(0.1, 1.5, False, False, "mm"),
                         doc="nozzle (extrusion) width; no printed wall may be thinner than two of them"),
@@ -222,6 +184,54 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
 }
 
+#: The wave generator's input fields; its type, w0 and the types' and hardware kinds' own
+#: fields come first (:func:`_wave_section`).
+_WAVE_INPUT: dict[str, Field] = {
+        "shaft": Field(str, "d-shaft", lambda v: v in SHAFT_TYPES, ", ".join(SHAFT_TYPES),
+                       doc="input: a motor's D-shaft, a round shaft, or a hex socket for a hand crank (hex key)"),
+        "shaft_size": Field(float, 5.0, _num(1, 40, False, False, "mm"),
+                            doc="shaft diameter, or the hex's size across flats"),
+        "shaft_flat": Field(float, 0.5, _num(0, 10, False, False, "mm"), note=", less than half the shaft",
+                            doc="depth of a D-shaft's flat (NEMA 17 steppers: 0.5 mm, i.e. 4.5 mm across it)"),
+}
+_wave_schema_version = [-1]
+
+
+def _param_field(p) -> Field:
+    """A registered type's or hardware kind's :class:`~generator.wave_generators.Param` as a config Field."""
+    check = _num(*p.range) if p.range is not None else None
+    return Field(p.kind, p.default, check, p.allowed, doc=p.description, note=p.note)
+
+
+def _wave_section() -> dict[str, Field]:
+    """[wave_generator]: type (any registered one), max_deformation, then every registered type's own
+    fields and its hardware kind's, in listing order, then the input's."""
+    types = wave_types()
+    section = {
+        "type": Field(str, None, lambda v: v in wave_types(), ", ".join(types)),
+        "max_deformation": Field(float, None, _num(0, None, unit="mm"), note=" and below 10% of neutral_radius"),
+    }
+    kinds = []
+    for cls in wave_classes():
+        for p in cls.params:
+            section.setdefault(p.name, _param_field(p))
+        if cls.hardware not in kinds:
+            kinds.append(cls.hardware)
+    for k in kinds:
+        for p in k.params:
+            section.setdefault(p.name, _param_field(p))
+    return {**section, **_WAVE_INPUT}
+
+
+def refresh_schema() -> None:
+    """Rebuild SCHEMA's [wave_generator] where the registry of types changed since."""
+    if _wave_schema_version[0] != registry.version():
+        SCHEMA["wave_generator"] = _wave_section()
+        _wave_schema_version[0] = registry.version()
+
+
+refresh_schema()
+
 
 def _typed(path: str, spec: Field, value: Any) -> Any:
     kinds = spec.kind if isinstance(spec.kind, tuple) else (spec.kind,)
@@ -245,6 +255,7 @@ def _typed(path: str, spec: Field, value: Any) -> Any:
 
 
 def _validate(raw: dict) -> dict[str, dict[str, Any]]:
+    refresh_schema()
     out: dict[str, dict[str, Any]] = {}
     for section in raw:
         if section not in SCHEMA:
@@ -332,6 +343,7 @@ def _name_from_stem(stem: str) -> str:
 def load_config(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> "GearSet":
     """Read, override and validate a gear-set TOML file (UTF-8, a byte order mark allowed, at most 1 MiB)."""
     p = Path(path)
+    refresh_schema()
     text = _read_config_text(path)
     try:
         raw = tomllib.loads(text)
@@ -367,9 +379,12 @@ class GearSet:
     def from_dict(cls, raw: dict) -> "GearSet":
         v = _validate(raw)
         g = v["wave_generator"]
-        for key in ("roller_bearing", "disk_bearing"):   # 608 unquoted is a bearing name too
+        for key in _bearing_fields():   # 608 unquoted is a bearing name too
             g[key] = str(g[key])
-        gs = cls(v, wrap_angle_source=_resolve_wrap_angle(v))
+        sources = {}
+        for wave_cls in wave_classes():   # the types' "auto" values (e.g. the dual-disk's wrap angle)
+            sources.update(wave_cls.resolve_auto(v, cls))
+        gs = cls(v, wrap_angle_source=sources.get("wrap_angle"))
         gs._check_relations()
         return gs
 
@@ -471,8 +486,12 @@ class GearSet:
     def wave(self, kind: str | None = None) -> WaveGenerator:
         """The configured wave generator, or another type with the same w0 and angles."""
         g = self.values["wave_generator"]
-        return make_wave(kind or g["type"], g["max_deformation"], self.neutral_radius,
-                         g["roller_angle"], g["wrap_angle"])
+        return make_wave(kind or g["type"], g["max_deformation"], self.neutral_radius, g)
+
+    @property
+    def wave_class(self):
+        """The configured type's class (:mod:`generator.wave_generators`)."""
+        return registry.wave_class(self["wave_generator.type"])
 
     def curve(self, kind: str | None = None):
         """The deformed neutral curve of the configured wave generator (or of type `kind`), cached."""
@@ -506,7 +525,7 @@ class GearSet:
         f, c, g = self.values["flexspline"], self.values["circular_spline"], self.values["wave_generator"]
         p = self.values["printing"]
         from .bearings import bearing, bearing_names
-        for key, none in (("roller_bearing", "auto"), ("disk_bearing", "none")):
+        for key, none in _bearing_fields().items():
             name = g[key]
             if name != none:
                 try:
@@ -538,44 +557,8 @@ class GearSet:
         design_of(self).check_basic()
 
 
-def _resolve_wrap_angle(values: dict) -> str | None:
-    """Replace wrap_angle = "auto" by the wrap angle the disk bearing's outside diameter gives.
 
-    Returns the name of the bearing that fixed it, or None where the angle was given.
-    """
-    g = values["wave_generator"]
-    C = g["wrap_angle"]
-    if isinstance(C, str):
-        if C != "auto":
-            raise ConfigError(f"wave_generator.wrap_angle: must be 0 to 85 deg, or \"auto\", got {C!r}")
-        if g["disk_bearing"] == "none":
-            raise ConfigError("wave_generator.wrap_angle: \"auto\" needs a wave_generator.disk_bearing "
-                              "(the bearing whose outside diameter fixes the wrap angle)")
-        from .bearings import bearing
-        from .hardware import wrap_for_disk
-        try:
-            b = bearing(g["disk_bearing"])
-        except KeyError:
-            return None  # reported by _check_relations
-        # The neutral radius and the wall as GearSet computes them (before the object exists).
-        gs = GearSet(values)
-        try:
-            r_m, t = gs.neutral_radius, gs.wall_thickness
-        except TypeError:  # neither neutral_radius nor wall_thickness given: _check_relations says so
-            g["wrap_angle"] = 30.0
-            return None
-        w0 = g["max_deformation"]
-        if not (0 < t < r_m and 0 < w0 < 0.1 * r_m):
-            g["wrap_angle"] = 30.0   # _check_relations reports the real mistake
-            return None
-        try:
-            g["wrap_angle"] = math.degrees(wrap_for_disk(w0, r_m, t, b.outside))
-        except ValueError as e:
-            if g["type"] == "dual-disk":
-                raise ConfigError(f"wave_generator.disk_bearing: {b.describe()}: {e}") from None
-            g["wrap_angle"] = 30.0   # another type: the wrap angle only matters for comparisons
-            return None
-        return b.name
-    if not 0 <= C <= WRAP_MAX_DEG:
-        raise ConfigError(f"wave_generator.wrap_angle: must be 0 to 85 deg, or \"auto\", got {C!r}")
-    return None
+def _bearing_fields() -> dict[str, str]:
+    """The hardware kinds' bearing fields and the word that means no bearing from the table."""
+    return {k.bearing_field: next(p.default for p in k.params if p.name == k.bearing_field)
+            for k in KINDS.values() if k.bearing_field}

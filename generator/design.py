@@ -320,25 +320,13 @@ class Design:
         if not 0 < w0 < 0.1 * r_m:
             raise ConfigError(f"wave_generator.max_deformation: must be > 0 mm and < 10% of neutral_radius "
                               f"({0.1 * r_m:.4f} mm), got {w0}")
-        from .bearings import bearing
-        if g["type"] == "dual-disk" and g["disk_bearing"] != "none" and gs.wrap_angle_source is None:
-            from .hardware import disk_circle, wrap_for_disk
-            D = bearing(g["disk_bearing"]).outside
-            R = disk_circle(w0, r_m, t, math.radians(g["wrap_angle"]))[1]
-            if abs(2 * R - D) > 0.01:
-                try:
-                    hint = (f"use wrap_angle = {math.degrees(wrap_for_disk(w0, r_m, t, D)):.4f} (or \"auto\") "
-                            f"for it, or another disk_bearing")
-                except ValueError as e:
-                    hint = f"use another disk_bearing ({e})"
-                raise ConfigError(f"wave_generator.wrap_angle: a {g['wrap_angle']:g} deg wrap needs disks of "
-                                  f"{2 * R:.3f} mm, but the {g['disk_bearing']} is {D:g} mm across; {hint}")
+        self.wave.check(gs)   # the type's own checks (e.g. the dual-disk's wrap angle against its bearing)
         tooth = self.tooth
         if tooth.tip_thickness <= 0.05 * f["module"]:
             raise ConfigError(f"flexspline.profile_shift: the tooth is pointed (tip thickness "
                               f"{tooth.tip_thickness:.4f} mm); allowed: a tip at least 0.05 module thick")
         self._check_root_width()
-        angle_field = {"four-roller": "roller_angle", "dual-disk": "wrap_angle"}.get(g["type"], "max_deformation")
+        angle_field = gs.wave_class.shape_param   # the field that shapes the curve most
         th = np.linspace(0, 0.5 * math.pi, 721)
         w_min = float(np.min(gs.wave().w(th)))
         if r_m + w_min - 0.5 * t <= 0.5 * r_m:
@@ -498,43 +486,11 @@ class Design:
         return self._ring_points(r_m * np.cos(np.radians(a)), r_m * np.sin(np.radians(a)), a)
 
     def _check_wave_parts(self, wp):
-        """The wave generator inside the flexspline and the input hole inside the wave generator and the kit."""
-        gs = self.gs
-        width = gs["flexspline.width"]
-        span = wp.width if wp.kind == "rollers" else wp.height if wp.kind == "disks" else 0.0
-        if span > width + 1e-9:
-            what = (f"the {wp.bearing.name} rollers are {span:g} mm wide" if wp.kind == "rollers" else
-                    f"two {wp.bearing.name if wp.bearing else 'disk'} bearings ({wp.width:g} mm wide) and their "
-                    f"{wp.gap:g} mm gap span {span:g} mm")
-            key = "roller_bearing" if wp.kind == "rollers" else "disk_bearing"
-            raise GeometryError(f"wave_generator.{key}: {what}, more than the tooth ring (flexspline.width = "
-                                f"{width:g} mm); below the teeth they would push the plain cup wall, which the "
-                                f"assembled model does not follow: set flexspline.width = {span:g} or more")
-        hole = wp.input
-        wall = 2 * gs["printing.nozzle"]
+        """The wave generator inside the flexspline and the input hole inside the wave generator: its
+        hardware kind's checks (:meth:`generator.wave_generators.kinds.HardwareKind.check`)."""
         inner = self.rings["deformed"].inner
         r_in = float(np.min(np.hypot(inner[:, 0], inner[:, 1])))
-        size = gs["wave_generator.shaft_size"]
-        name = f"{'hex' if hole.kind == 'hex' else 'shaft'} of {size:g} mm"
-        if wp.kind == "rollers":
-            from .model import ROLLER_GAP
-            if 0.5 * wp.hub_diameter + ROLLER_GAP >= r_in:
-                # hub = max(4 r_h, 2 r_h + 6) (generator.model) must stay ROLLER_GAP inside r_in
-                d_max = min(r_in - ROLLER_GAP, 2 * (r_in - ROLLER_GAP) - 6.0)
-                raise GeometryError(f"wave_generator.shaft_size: a {name} needs a {wp.hub_diameter:g} mm carrier "
-                                    f"hub, more than the flexspline's {2 * r_in:.2f} mm inner wall allows; allowed: "
-                                    f"an input hole of at most {d_max:.2f} mm across (this one: "
-                                    f"{2 * hole.radius:.2f} mm)")
-            return   # the rollers clear the hole: generator.hardware.rollers_fit
-        if wp.kind == "cam":
-            # wave_generator_cam() asserts a wall between hole and profile; keep two nozzle widths.
-            room = float(np.min(np.hypot(wp.profile[:, 0], wp.profile[:, 1]))) - wall
-        else:
-            # wave_generator_disks(): the journal round the hole, two nozzle widths between them.
-            room = 0.5 * wp.axle - float(np.max(np.abs(wp.centers[:, 0]))) - wall
-        if hole.radius >= room:
-            raise GeometryError(f"wave_generator.shaft_size: a {name} needs a hole {2 * hole.radius:.2f} mm across, "
-                                f"more than the wave generator leaves round the axis ({2 * max(room, 0):.2f} mm)")
+        wp.hardware.check(self, wp, r_in)
 
     def check_kit(self, cup, kit):
         """The output flange and the cup's hub as flexspline_output_flange() and flexspline_cup() assert them."""

@@ -17,10 +17,11 @@ import numpy as np
 from .config import GearSet
 from .curve import TWO_PI, NeutralCurve
 from .involute import InternalGear
-from .bearings import ROLLER_PREFERENCE, SCREWS, Bearing, bearing
-from .hardware import bearing_center, disk_circle, rollers_fit
+from .bearings import SCREWS
 from .outline import GeometryError, local_tooth
 from .placement import ToothPlacer
+from .wave_generators.kinds import (DISK_GAP, ROLLER_GAP, ROLLER_PLATE, ROLLER_SHOULDER,  # noqa: F401 (re-exported)
+                                    ROLLERS, WaveGeneratorParts)
 
 #: Rows of the placement table per flexspline tooth. Linear interpolation between rows
 #: is then accurate to ~1e-6 mm for the paper's gear set (see tests/test_model.py).
@@ -58,50 +59,6 @@ def input_bore(gs: GearSet) -> InputBore:
         # the flat is shaft_flat deep: centre to flat = size / 2 - flat, plus half the clearance
         return InputBore("d-shaft", d, round(0.5 * size - g["shaft_flat"] + 0.5 * c, 4), None)
     return InputBore("round", d, None, None)
-
-
-@dataclass(frozen=True)
-class WaveGeneratorParts:
-    """What the wave generator's SCAD needs.
-
-    kind : 'cam' (elliptical, cosine-cam), 'rollers' (four-, two-roller) or 'disks' (dual-disk)
-    profile : closed cam profile (mm), for cams: the inner wall offset inwards by race_gap
-    centers : roller or disk centres (mm); their radius in ``radius`` (a bearing's outside diameter / 2)
-    contact_deg : the contact angles on the inner wall where the theory puts them (deg)
-    width : axial width of the cam, or of one bearing (mm)
-    bore : input bore diameter (mm; 0 for a hex socket), ``input`` the whole input hole
-    bearing : the standard bearing the rollers or disks are (None: a cam, or custom disks)
-    axle : diameter of the printed pegs or journals the bearings sit on (bore - bearing_fit)
-    plate : roller carrier plate thickness; gap : axial gap between the two disks (mm)
-    shoulder : height of the spacer ring under each roller (mm)
-    hub_diameter : roller carrier hub diameter (mm)
-    race_gap : cams: radial gap to the flexspline (mm)
-    """
-
-    kind: str
-    profile: np.ndarray | None
-    centers: np.ndarray
-    radius: float
-    contact_deg: tuple[float, ...]
-    width: float
-    bore: float
-    input: InputBore | None = None
-    bearing: Bearing | None = None
-    axle: float = 0.0
-    plate: float = 0.0
-    gap: float = 0.0
-    shoulder: float = 0.0
-    hub_diameter: float = 0.0
-    race_gap: float = 0.0
-
-    @property
-    def height(self) -> float:
-        """Height of the printed part as it lies on the bed [mm]."""
-        if self.kind == "cam":
-            return self.width
-        if self.kind == "rollers":
-            return self.plate + self.shoulder + self.width
-        return 2 * self.width + self.gap
 
 
 @dataclass(frozen=True)
@@ -227,95 +184,21 @@ def circular_spline_of(gs: GearSet) -> InternalGear:
     return design_of(gs).circular_spline
 
 
-#: Roller carrier plate thickness and the height of the spacer ring under each bearing [mm].
-ROLLER_PLATE = 4.0
-ROLLER_SHOULDER = 0.5
-#: Axial gap between the two bearings of a dual-disk wave generator [mm].
-DISK_GAP = 1.0
-#: Radial clearance kept between a roller and its neighbours or the input bore [mm].
-ROLLER_GAP = 0.5
-
-
-def _contacts_deg(kind: str, curve: NeutralCurve) -> list[float]:
-    beta = math.degrees(curve.wave.beta)
-    return sorted({round(b % 360, 12) for b in (beta, -beta, 180 - beta, 180 + beta)})
-
-
 def roller_centers(gs: GearSet, curve: NeutralCurve, diameter: float) -> tuple[np.ndarray, tuple[float, ...]]:
-    """Centres of rollers of outside `diameter` touching the inner wall at the theory's contacts.
-
-    Four-roller: +-beta and 180 +- beta; two-roller: 0 and 180 (beta = 0). Each centre is on
-    the wall's inward normal at the contact angle, diameter / 2 from the wall
-    (:func:`generator.hardware.bearing_center`).
-    """
-    contacts = _contacts_deg(gs["wave_generator.type"], curve)
-    c = np.array([bearing_center(curve.wave, curve.r_m, gs.wall_thickness, math.radians(a), diameter)
-                  for a in contacts])
-    return c, tuple(contacts)
-
-
-def pick_roller_bearing(gs: GearSet, curve: NeutralCurve, bore: float) -> Bearing:
-    """The configured roller bearing, or for "auto" the first of ROLLER_PREFERENCE that fits."""
-    name = gs["wave_generator.roller_bearing"]
-    r_in = curve.r_m - 0.5 * gs.wall_thickness
-    names = ROLLER_PREFERENCE if name == "auto" else (name,)
-    why = {}
-    for n in names:
-        b = bearing(n)
-        if name == "auto" and b.outside > 0.6 * r_in:
-            why[n] = f"{b.outside:g} mm is more than 60% of the inner radius {r_in:.1f} mm"
-            continue
-        centers, _ = roller_centers(gs, curve, b.outside)
-        err = rollers_fit(centers, b.outside, bore, ROLLER_GAP)
-        if err is None:
-            return b
-        why[n] = err
-    raise GeometryError(f"wave_generator.roller_bearing: no bearing fits ({'; '.join(f'{k}: {v}' for k, v in why.items())})")
+    """Centres of rollers of outside `diameter` touching the inner wall at the theory's contacts
+    (:meth:`generator.wave_generators.kinds.Rollers.centers`)."""
+    return ROLLERS.centers(gs, curve, diameter)
 
 
 def wave_generator_parts(gs: GearSet, curve: NeutralCurve) -> WaveGeneratorParts:
-    """Cam profile, roller or disk centres touching the flexspline's inner wall where the theory says.
+    """Cam profile, roller or disk centres touching the flexspline's inner wall where the theory says:
+    the configured type's hardware kind builds them (:meth:`generator.wave_generators.kinds.HardwareKind.parts`).
 
     Rollers and disks are standard bearings (generator.bearings): their centres are computed
     for the bearing's outside diameter. A dual-disk with ``disk_bearing = "none"`` keeps the
     theory's disk (the circle through the wall at 0 and +-C) of whatever size it is.
     """
-    t = gs.wall_thickness
-    kind = gs["wave_generator.type"]
-    width = gs["flexspline.width"]
-    hole = input_bore(gs)
-    fit = gs["printing.bearing_fit"]
-    half_t = -0.5 * t
-    if kind in ("elliptical", "cosine-cam"):
-        gap = gs["wave_generator.race_gap"]
-        theta = np.linspace(0, TWO_PI, 720, endpoint=False)
-        prof = curve.offset(theta, np.full(theta.shape, half_t - gap))
-        return WaveGeneratorParts("cam", prof, np.zeros((0, 2)), 0.0, (), width, hole.diameter, hole,
-                                  race_gap=gap)
-    if kind in ("four-roller", "two-roller"):
-        b = pick_roller_bearing(gs, curve, 2 * hole.radius)
-        centers, contacts = roller_centers(gs, curve, b.outside)
-        hub = round(max(4 * hole.radius, 2 * hole.radius + 6.0), 2)
-        return WaveGeneratorParts("rollers", None, centers, 0.5 * b.outside, contacts, b.width, hole.diameter,
-                                  hole, b, round(b.bore - fit, 4), ROLLER_PLATE, 0.0, ROLLER_SHOULDER, hub)
-    # dual-disk: each disk is the circle centred on the major axis through the wall at 0 and at +-C.
-    C = curve.wave.wrap
-    e, radius = disk_circle(gs.max_deformation, curve.r_m, t, C)
-    name = gs["wave_generator.disk_bearing"]
-    centers = np.array([[e, 0.0], [-e, 0.0]])
-    if name == "none":
-        # Custom disks: two layers and their gap exactly span the tooth ring. Their journal is a
-        # thin-section bearing's bore (0.7 of the outside), wide enough around the input bore.
-        journal = round(max(0.7 * 2 * radius, 2 * abs(e) + 2 * hole.radius + 4.0), 4)
-        return WaveGeneratorParts("disks", None, centers, radius, (0.0, math.degrees(C)), 0.5 * (width - DISK_GAP),
-                                  hole.diameter, hole, None, journal, 0.0, DISK_GAP)
-    b = bearing(name)
-    journal = round(b.bore - fit, 4)
-    if journal / 2 <= e + hole.radius + 2 * gs["printing.nozzle"]:
-        raise GeometryError(f"wave_generator.disk_bearing: the {b.name}'s bore ({b.bore:g} mm) is too small for "
-                            f"an eccentric journal around the input (eccentricity {e:.2f} mm)")
-    return WaveGeneratorParts("disks", None, centers, 0.5 * b.outside, (0.0, math.degrees(C)), b.width,
-                              hole.diameter, hole, b, journal, 0.0, DISK_GAP)
+    return gs.wave_class.hardware.parts(gs, curve)
 
 
 def mounting_holes(root_radius: float, rim: float, hole: float | None = None, wall: float = 0.0) -> tuple[int, float]:
@@ -367,15 +250,7 @@ def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts,
     wave generator's lowest point near the axis.
     """
     L, W = cup.length, gs["flexspline.width"]
-    mid = L + 0.5 * W
-    if wp.kind == "cam":
-        wg, bottom = Placement3D(False, L), L
-    elif wp.kind == "rollers":
-        top = mid + wp.plate + wp.shoulder + 0.5 * wp.width   # the plate's top face, turned over
-        wg, bottom = Placement3D(True, top), top - wp.plate
-    else:
-        z0 = mid - 0.5 * wp.height
-        wg, bottom = Placement3D(False, z0), z0
+    wg, bottom = wp.hardware.placement(wp, L, W)
     return {
         "flexspline": Placement3D(False, 0.0),
         "circular_spline": Placement3D(False, L),

@@ -67,7 +67,7 @@ def compare_methods(gs, kind: str | None = None) -> dict:
     gs : generator.config.GearSet
         The gear set (z1, r_m, w0 and the wave-generator angles are used).
     kind : str, optional
-        Wave-generator type (one of :data:`generator.wave.WAVE_TYPES`); default
+        Wave-generator type (a registered one, :func:`generator.wave_generators.wave_types`); default
         the configured ``wave_generator.type``.
 
     Returns
@@ -137,14 +137,16 @@ def compare_methods(gs, kind: str | None = None) -> dict:
         }
 
     g = gs.values["wave_generator"]
+    from ..wave_generators import wave_class
+    own = {p.name for p in wave_class(kind).params}
     return {
         "gear_set": gs.name,
         "wave_generator": kind,
         "teeth": int(gs.z1),
         "neutral_radius_mm": float(curve.r_m),
         "max_deformation_mm": float(gs.max_deformation),
-        "roller_angle_deg": float(g["roller_angle"]) if kind == "four-roller" else None,
-        "wrap_angle_deg": float(g["wrap_angle"]) if kind == "dual-disk" else None,
+        # the built-in types' angles, each given for the type it shapes (None for the others)
+        **{f"{name}_deg": float(g[name]) if name in own else None for name in ("roller_angle", "wrap_angle")},
         "perimeter_mm": float(curve.perimeter),
         "circle_mm": 2.0 * math.pi * float(curve.r_m),
         "reference": REFERENCE,

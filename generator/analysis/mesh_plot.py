@@ -13,14 +13,13 @@ import numpy as np
 
 from ..fileio import save_figure
 from ..outline import inner_wall
+from ..wave_generators import wave_class
 from . import meshing as M
 
 #: Colours: CS ring, FS engaged / not engaged / interfering, neutral curve.
 CS_FILL, CS_EDGE = "#cfcfcf", "#4d4d4d"
 FS_ENGAGED, FS_IDLE, FS_BAD, FS_EDGE = "#9cc3ec", "#e3e9f0", "#f2a0a0", "#1f4e79"
 NEUTRAL = "#2e7d32"
-WAVE_COLOURS = {"four-roller": "#1f77b4", "two-roller": "#d62728", "dual-disk": "#2ca02c",
-                "cosine-cam": "#9467bd", "elliptical": "#ff7f0e"}
 
 
 def _figure(w, h):
@@ -261,7 +260,7 @@ def backlash_distribution_plot(gs, path, phase_deg: float = 0.0, kinds=None, cmp
         m = (rel >= -1e-9) & (rel < 90) & st.engaged
         o = np.argsort(rel[m])
         x, y = rel[m][o], st.backlash_min[m][o]
-        c = WAVE_COLOURS.get(k)
+        c = wave_class(k).colour
         ax.plot(x, y, color=c, lw=1.5, marker="o", ms=2.5, label=k)
         n = x <= 12.5
         bx.plot(x[n], y[n] * 1e3, color=c, lw=1.5, marker="o", ms=4, label=k)

@@ -368,8 +368,8 @@ def compare_wave_generators(gs, phase_deg: float = 0.0, kinds=None, near_deg: fl
     drop ``"states"`` (objects, for the pictures) before serialising, or use
     :func:`comparison_json`.
     """
-    from ..wave import WAVE_TYPES
-    kinds = tuple(kinds or WAVE_TYPES)
+    from ..wave_generators import wave_types
+    kinds = tuple(kinds or wave_types())
     cs = circular_spline(gs)
     states = {k: mesh_state(gs, phase_deg, cs, kind=k) for k in kinds}
     rows = [zone_statistics(states[k], near_deg) for k in kinds]

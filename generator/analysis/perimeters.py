@@ -29,7 +29,8 @@ from __future__ import annotations
 import math
 
 
-from ..wave import WAVE_TYPES, WaveGenerator
+from ..wave import WaveGenerator
+from ..wave_generators import wave_types
 
 HALF_PI = 0.5 * math.pi
 
@@ -48,8 +49,8 @@ def perimeter_table(gs) -> dict:
     -------
     dict
         ``{kind: {"pre_mm": float, "post_mm": float, "elongation_pct": float}}``
-        with ``kind`` in :data:`generator.wave.WAVE_TYPES` order (four-roller,
-        two-roller, dual-disk, cosine-cam, elliptical), where
+        with ``kind`` in the registry's order (:func:`generator.wave_generators.wave_types`:
+        four-roller, two-roller, dual-disk, cosine-cam, elliptical, then any added type), where
 
         * ``pre_mm`` = l_0 = 2 pi r_m [mm],
         * ``post_mm`` = l = int_0^{2 pi} sqrt((r_m + w)^2 + w'^2) dtheta [mm],
@@ -59,7 +60,7 @@ def perimeter_table(gs) -> dict:
     """
     pre = 2.0 * math.pi * gs.neutral_radius
     table = {}
-    for kind in WAVE_TYPES:
+    for kind in wave_types():
         post = float(gs.curve(kind).perimeter)
         table[kind] = {"pre_mm": pre, "post_mm": post, "elongation_pct": 100.0 * (post - pre) / pre}
     return table

@@ -86,22 +86,19 @@ def plot_wave_functions(gs, path, kinds=None) -> Path:
     path : str or os.PathLike
         The PNG file to write (atomically).
     kinds : sequence of str, optional
-        Types to draw; default all of :data:`generator.wave.WAVE_TYPES`.
+        Types to draw; default every registered one (:func:`generator.wave_generators.wave_types`).
     """
     import numpy as np
 
-    from ..wave import WAVE_TYPES
+    from ..wave_generators import wave_class, wave_types
 
-    kinds = tuple(kinds or WAVE_TYPES)
+    kinds = tuple(kinds or wave_types())
     g = gs.values["wave_generator"]
     fig, (ax,) = _new_figure(8.0, 4.6)
     t = np.linspace(0.0, math.pi, 1441)
     for k in kinds:
-        label = k
-        if k == "four-roller":
-            label += f" (β = {g['roller_angle']:g}°)"
-        elif k == "dual-disk":
-            label += f" (C = {g['wrap_angle']:g}°)"
+        name, _, params = wave_class(k).label(g).partition(", ")
+        label = name + (f" ({params})" if params else "")
         ax.plot(np.degrees(t), gs.wave(k).w(t), lw=1.1, label=label)
     ax.axhline(0.0, color="0.5", lw=0.6)
     ax.set_xlim(0, 180)

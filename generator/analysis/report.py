@@ -180,8 +180,7 @@ def _build_report(gs, folder: OutputFolder, phases: int, fmt: str) -> dict:
                    f"Teeth placed by the equal-arc rule. Backlash is circumferential, along circles across the "
                    f"common tooth depth (CS tip circle to FS tip), per flank; see `docs/meshing.md`."))
     B.append(("h2", "Gear set"))
-    wg = g["type"] + (f", β = {g['roller_angle']:g}°" if g["type"] == "four-roller" else "") + \
-        (f", C = {g['wrap_angle']:g}°" if g["type"] == "dual-disk" else "")
+    wg = gs.wave_class.label(g)
     x2_txt = ("\u2013 (conjugate)" if conj else f"{cs.profile_shift:.5f}" + (" (auto)" if auto else " (given)"))
     fs_kind = f"{f['pressure_angle']:g}°" if f["profile"] == "involute" else f["profile"]
     cs_kind = f"conjugate to the {f['profile']} teeth" if conj else f"{cs.pressure_angle:g}°"

@@ -106,9 +106,9 @@ def strain_summary(gs: GearSet, kind: str | None = None) -> dict:
 def strain_table(gs: GearSet, kinds=None) -> list[dict]:
     """Peak bending strain of every wave generator type (the gear set's w0 and angles), and the
     margin (allowable / peak) for every material in MATERIALS."""
-    from ..wave import WAVE_TYPES
+    from ..wave_generators import wave_types
     rows = []
-    for k in kinds or WAVE_TYPES:
+    for k in kinds or wave_types():
         s = strain_summary(gs, k)
         s["margins"] = {m: v["allowable_pct"] / s["peak_strain_pct"] for m, v in MATERIALS.items()}
         rows.append(s)
