@@ -5,8 +5,8 @@ the same mesh written out as one literal ``polyhedron(points, faces)`` .scad and
 same way, in the same run. The floor is what OpenSCAD needs just to read and write that mesh,
 so the ratio says how much time the part's own SCAD (functions, 2D booleans, any CGAL 3D
 boolean) adds. Target: every printable part <= 2x its floor. The wave generator is measured for
-each of the five types (``--set wave_generator.type=...``; the dual-disk with a 21 mm tooth ring,
-as examples/demo.toml says). Then a clean ``make -j2 stl`` of the gear set, and with
+each of the five types (``--set wave_generator.type=...`` alone; the dual-disk on a 21 mm tooth ring,
+the width examples/demo.toml's "auto" gives it). Then a clean ``make -j2 stl`` of the gear set, and with
 ``--against DIR`` (another checkout with its own .venv, e.g. an older commit) the same make
 there, in the same run, for the speed-up.
 
@@ -39,7 +39,7 @@ from generator.model import build_model  # noqa: E402
 PRINTED = ("flexspline", "circular_spline", "wave_generator", "output_flange", "spacer") + KIT_PARTS
 TARGET_RATIO = 2.0
 WAVE_TYPES = ("four-roller", "two-roller", "dual-disk", "cosine-cam", "elliptical")
-EXTRA = {"dual-disk": ["flexspline.width=21"]}
+EXTRA: dict[str, list[str]] = {}   # every type builds from the demo alone (the dual-disk's ring: width "auto")
 
 
 def child_cpu() -> float:

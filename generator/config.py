@@ -79,6 +79,18 @@ class Range:
 
 
 @dataclass(frozen=True)
+class OrAuto:
+    """A :class:`Range` that also takes the word "auto" (resolved once the gear set is built)."""
+    range: Range
+
+    def __call__(self, v) -> bool:
+        return v == "auto" or (not isinstance(v, str) and self.range(v))
+
+    def text(self) -> str:
+        return self.range.text() + ', or "auto"'
+
+
+@dataclass(frozen=True)
 class Field:
     kind: type | tuple
     default: Any = None          # None: required (unless `optional`)
@@ -89,7 +101,7 @@ class Field:
     note: str = ""               # said after a Range's own wording (why, or a relation to another field)
 
     def __post_init__(self):
-        if isinstance(self.check, Range) and not self.allowed:
+        if isinstance(self.check, (Range, OrAuto)) and not self.allowed:
             object.__setattr__(self, "allowed", self.check.text() + self.note)
 
 
@@ -114,7 +126,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
                                 optional=True, doc="r_m; default: root radius - wall_thickness/2"),
         "wall_thickness": Field(float, None, _num(0, None, unit="mm"), optional=True,
                                 doc="t; default 2 (r_f - r_m): the neutral layer is mid-wall"),
-        "width": Field(float, 10.0, _num(0, 1000, unit="mm"), doc="face width"),
+        "width": Field((float, str), 10.0, OrAuto(_num(0, 1000, unit="mm")),
+                       doc="face width; \"auto\": a tenth of the pitch diameter (on the 0.5 mm grid), or what the "
+                           "wave generator's bearings need under the teeth where that is more "
+                           "(generator.wave_generators.kinds.auto_face_width)"),
         "material": Field(str, "steel", lambda v: v in ("steel", "PETG", "nylon", "PLA", "TPU"),
                           "steel, PETG, nylon, PLA, TPU", doc="for the bending strain check"),
         "points_per_flank": Field(int, 12, _num(2, 200, False, False, integer=True)),
@@ -374,6 +389,8 @@ class GearSet:
     _curves: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     #: The disk bearing whose outside diameter fixed wrap_angle = "auto", else None.
     wrap_angle_source: str | None = None
+    #: The fields given as "auto" that were resolved to a number here (path -> "auto").
+    auto_fields: dict = field(default_factory=dict, compare=False)
 
     @classmethod
     def from_dict(cls, raw: dict) -> "GearSet":
@@ -386,6 +403,10 @@ class GearSet:
             sources.update(wave_cls.resolve_auto(v, cls))
         gs = cls(v, wrap_angle_source=sources.get("wrap_angle"))
         gs._check_relations()
+        if v["flexspline"]["width"] == "auto":
+            from .wave_generators.kinds import auto_face_width
+            v["flexspline"]["width"] = auto_face_width(gs)
+            gs.auto_fields["flexspline.width"] = "auto"
         return gs
 
     # --- plain accessors -------------------------------------------------------------

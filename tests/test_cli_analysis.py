@@ -123,6 +123,5 @@ def test_auto_shift_reports_a_finite_backlash_when_the_rule_already_clears():
 def test_dual_disk_without_wrap_is_refused_not_written_as_nan(capsys, tmp_path):
     demo = str(ROOT / "examples" / "demo.toml")
     code, _, err = run(capsys, "scad", demo, "--out", str(tmp_path / "o"), "--set", "wave_generator.type=dual-disk",
-                       "--set", "wave_generator.disk_bearing=none", "--set", "wave_generator.wrap_angle=0",
-                       "--set", "flexspline.width=21")
+                       "--set", "wave_generator.disk_bearing=none", "--set", "wave_generator.wrap_angle=0")
     assert code == 2 and "wave_generator.wrap_angle" in err and not (tmp_path / "o").exists()

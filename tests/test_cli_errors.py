@@ -199,7 +199,8 @@ def _range_fields():
     """Every field whose own check has a numeric range in its wording (others: tested below)."""
     for section, fields in C.SCHEMA.items():
         for key, spec in fields.items():
-            if spec.check is not None and spec.kind in (int, float) and re.search(r"\d", spec.allowed):
+            numeric = spec.kind in (int, float) or isinstance(spec.check, C.OrAuto)   # e.g. flexspline.width
+            if spec.check is not None and numeric and re.search(r"\d", spec.allowed):
                 yield f"{section}.{key}", spec
 
 

@@ -55,12 +55,13 @@ DEMO = ROOT / "examples" / "demo.toml"
 PRINTED = ("flexspline", "circular_spline", "wave_generator", "output_flange", "spacer")
 
 
-#: The dual-disk's two 6814 bearings (10 mm each, 1 mm apart) need a 21 mm tooth ring.
-WIDER = {"dual-disk": ["flexspline.width=21"]}
+#: The dual-disk's two 6814 bearings (10 mm each, 1 mm apart) need a 21 mm tooth ring: the demo's
+#: flexspline.width = "auto" gives it (the other types keep 10 mm, a tenth of the pitch diameter).
+WIDER = {"dual-disk"}
 
 
 def demo(kind: str | None = None, *more: str):
-    return load_config(DEMO, ([f"wave_generator.type={kind}"] if kind else []) + WIDER.get(kind, []) + list(more))
+    return load_config(DEMO, ([f"wave_generator.type={kind}"] if kind else []) + list(more))
 
 
 # ------------------------------------------------------------------------------------------
@@ -168,10 +169,12 @@ def test_the_disk_bearing_fixes_the_wrap_angle():
         demo("dual-disk", "wave_generator.disk_bearing=6810")
     with pytest.raises(ConfigError, match="roller_bearing: must be"):
         demo(None, "wave_generator.roller_bearing=609X")
-    # two 10 mm bearings do not fit under a 10 mm tooth ring: the build says how wide it must be
+    # the demo's "auto" width grows to the two bearings and their gap; a width the user gives is
+    # kept, and two 10 mm bearings do not fit under a 10 mm tooth ring: the build says how wide it must be
+    assert gs["flexspline.width"] == 2 * bearing("6814").width + 1.0 == 21.0
     from generator.outline import GeometryError
     with pytest.raises(GeometryError, match="set flexspline.width = 21 or more"):
-        build_model(load_config(DEMO, ["wave_generator.type=dual-disk"]))
+        build_model(load_config(DEMO, ["wave_generator.type=dual-disk", "flexspline.width=10"]))
 
 
 def test_bearing_table():
@@ -258,7 +261,9 @@ def kits(tmp_path_factory):
         model = build_model(gs)
         d = tmp_path_factory.mktemp(kind)
         emit(model, d)
-        # the cup and the output flange do not depend on the wave generator: render them once
+        # the cup and the output flange do not depend on the wave generator, only on the ring's width
+        # (the dual-disk's "auto" width is wider): render them once per width
+        assert (kind in WIDER) == (gs["flexspline.width"] != demo()["flexspline.width"]), kind
         parts = PRINTED if kind == WAVE_TYPES[0] or kind in WIDER else ("circular_spline", "wave_generator", "spacer")
         jobs += [(kind, p, d / f"{p}.scad", d / f"{p}.stl", ()) for p in parts]
         jobs.append((kind, "loft", d / "assembly.scad", d / "loft.stl", tuple(ONLY["flexspline"])))

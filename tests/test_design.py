@@ -88,8 +88,8 @@ REFUSED = {
     "a rim too narrow for the housing's screws": (
         ["circular_spline.rim_width=0.8"], "circular_spline.rim_width: the housing's screw holes", False),
     "odd z2 - z1": (["circular_spline.teeth=101"], "circular_spline.teeth: must be greater than flexspline.teeth by 2, 4, 6 or 8", True),
-    "the demo's dual-disk is wider than the ring": (
-        ["wave_generator.type=\"dual-disk\""], "wave_generator.disk_bearing:", True),
+    "the demo's dual-disk on a ring narrower than its bearings (a width given)": (
+        ["wave_generator.type=\"dual-disk\"", "flexspline.width=20.5"], "wave_generator.disk_bearing:", True),
     "a wrap angle below 0.01 deg": (
         ["wave_generator.type=\"dual-disk\"", "wave_generator.disk_bearing=\"none\"", "wave_generator.wrap_angle=0.005",
          "flexspline.width=21"], "wave_generator.wrap_angle:", True),
@@ -115,7 +115,7 @@ ACCEPTED = {
     "z1 = 40, module 2, a smaller w0": ["flexspline.teeth=40", "circular_spline.teeth=42", "flexspline.module=2",
                                         "flexspline.material=\"TPU\"", "wave_generator.roller_bearing=\"auto\"",
                                         "wave_generator.max_deformation=0.8"],
-    "the dual-disk with its 21 mm ring": ["wave_generator.type=\"dual-disk\"", "flexspline.width=21"],
+    "the dual-disk, its ring as wide as its bearings need (width \"auto\")": ["wave_generator.type=\"dual-disk\""],
 }
 
 

@@ -324,8 +324,8 @@ def test_kit_fits_every_wave_generator(kind, tmp_path):
     if OPENSCAD is None:
         pytest.skip("openscad is not on PATH")
     trimesh = pytest.importorskip("trimesh")
-    more = ["flexspline.width=21"] if kind == "dual-disk" else []
-    model = build_model(load_config(DEMO, [f"wave_generator.type={kind}"] + more))
+    model = build_model(load_config(DEMO, [f"wave_generator.type={kind}"]))   # the dual-disk: width "auto", 21 mm
+    assert model.gear_set["flexspline.width"] == (21.0 if kind == "dual-disk" else 10.0)
     hk = housing_kit(model)
     emit(model, tmp_path)
     parts = ("housing", "motor_mount", "wave_generator", "circular_spline")

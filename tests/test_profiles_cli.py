@@ -76,9 +76,8 @@ def test_profile_parameters_reach_the_tooth():
 @pytest.mark.parametrize("profile", ["double-arc", "s-tooth"])
 def test_check_passes_for_every_wave_generator(capsys, example, profile):
     for kind in WAVE_TYPES:
-        extra = ["--set", "flexspline.width=21"] if (example, kind) == (DEMO, "dual-disk") else []
         code, out, err = _cli(capsys, "check", example, "--set", f"flexspline.profile={profile}",
-                              "--set", f"wave_generator.type={kind}", *extra)
+                              "--set", f"wave_generator.type={kind}")
         assert code == 0 and "OK: no tooth interferes" in out, (kind, out, err)
         assert f"conjugate to the {profile} teeth" in out
 

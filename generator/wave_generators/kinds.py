@@ -339,6 +339,20 @@ class Disks(HardwareKind):
         _hole_room(design, wp, 0.5 * wp.axle - float(np.max(np.abs(wp.centers[:, 0]))) - wall)
 
 
+def auto_face_width(gs) -> float:
+    """``flexspline.width = "auto"``: the tooth ring's face width [mm].
+
+    A tenth of the pitch diameter m z1 (a common proportion of strain wave gears' face
+    width), rounded up to the 0.5 mm slider grid; where the wave generator's hardware needs
+    more under the teeth (:meth:`HardwareKind.needed_width`: a roller bearing's width, or two
+    disk bearings and their gap), that instead. So the demo's 100-tooth, 1 mm module ring is
+    10 mm wide on rollers or a cam, and 21 mm on two 10 mm wide 6814 disks.
+    """
+    proportion = math.ceil(0.1 * 2 * gs.tooth.pitch_radius / 0.5 - 1e-9) * 0.5
+    need = gs.wave_class.hardware.needed_width(gs, gs.curve())
+    return float(max(proportion, need))
+
+
 CAM, ROLLERS, DISKS = Cam(), Rollers(), Disks()
 #: The hardware kinds by name (the template branch).
 KINDS = {k.name: k for k in (CAM, ROLLERS, DISKS)}
