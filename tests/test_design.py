@@ -188,6 +188,7 @@ gear_sets = st.fixed_dictionaries({
     "circular_spline.rim_width": st.sampled_from([None, 1.0, 3.0, 10.0]),
     "flexspline.wall_thickness": st.sampled_from([0.6, 1.2, 2.0]),
     "wave_generator.shaft": st.sampled_from(["d-shaft", "round", "hex"]),
+    "flexspline.width": st.sampled_from(["20", "\"auto\""]),   # auto: m z1 / 10, or what the bearings need
 })
 
 
@@ -202,7 +203,7 @@ def _overrides(g: dict) -> list[str]:
            f"wave_generator.max_deformation={g['wave_generator.max_deformation'] * m:g}",
            f"circular_spline.backlash={g['circular_spline.backlash']}",
            f"flexspline.wall_thickness={g['flexspline.wall_thickness']}",
-           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", "flexspline.width=20"]
+           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", f"flexspline.width={g['flexspline.width']}"]
     if g["circular_spline.clearance"] is not None:
         out.append(f"circular_spline.clearance={g['circular_spline.clearance'] * m:g}")
     if g["circular_spline.rim_width"] is not None:
