@@ -389,8 +389,6 @@ class GearSet:
     _curves: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     #: The disk bearing whose outside diameter fixed wrap_angle = "auto", else None.
     wrap_angle_source: str | None = None
-    #: The fields given as "auto" that were resolved to a number here (path -> "auto").
-    auto_fields: dict = field(default_factory=dict, compare=False)
 
     @classmethod
     def from_dict(cls, raw: dict) -> "GearSet":
@@ -405,8 +403,7 @@ class GearSet:
         gs._check_relations()
         if v["flexspline"]["width"] == "auto":
             from .wave_generators.kinds import auto_face_width
-            v["flexspline"]["width"] = auto_face_width(gs)
-            gs.auto_fields["flexspline.width"] = "auto"
+            v["flexspline"]["width"] = auto_face_width(gs)   # after the basic checks: the curve is sound
         return gs
 
     # --- plain accessors -------------------------------------------------------------
