@@ -15,10 +15,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .config import GearSet
-from .curve import TWO_PI, NeutralCurve
+from .curve import NeutralCurve
 from .involute import InternalGear
 from .bearings import SCREWS
-from .outline import GeometryError, local_tooth
+from .outline import local_tooth
 from .placement import ToothPlacer
 from .wave_generators.kinds import (DISK_GAP, ROLLER_GAP, ROLLER_PLATE, ROLLER_SHOULDER,  # noqa: F401 (re-exported)
                                     ROLLERS, WaveGeneratorParts)
