@@ -398,7 +398,7 @@ class GearSet:
             g[key] = str(g[key])
         sources = {}
         for wave_cls in wave_classes():   # the types' "auto" values (e.g. the dual-disk's wrap angle)
-            sources.update(wave_cls.resolve_auto(v, cls))
+            sources.update(wave_cls.resolve_auto(v, cls, raw))
         gs = cls(v, wrap_angle_source=sources.get("wrap_angle"))
         gs._check_relations()
         if v["flexspline"]["width"] == "auto":
@@ -543,13 +543,14 @@ class GearSet:
         f, c, g = self.values["flexspline"], self.values["circular_spline"], self.values["wave_generator"]
         p = self.values["printing"]
         from .bearings import bearing, bearing_names
-        for key, none in _bearing_fields().items():
+        for key, words in _bearing_fields().items():
             name = g[key]
-            if name != none:
+            if name not in words:
                 try:
                     bearing(name)
                 except KeyError:
-                    raise ConfigError(f"wave_generator.{key}: must be \"{none}\" or a bearing from the table "
+                    said = ", ".join(f'"{w}"' for w in words)
+                    raise ConfigError(f"wave_generator.{key}: must be {said} or a bearing from the table "
                                       f"({bearing_names()}), got {name!r}") from None
         if g["shaft"] == "d-shaft" and not g["shaft_flat"] < 0.5 * g["shaft_size"]:
             raise ConfigError(f"wave_generator.shaft_flat: must be less than half the shaft "
@@ -576,7 +577,9 @@ class GearSet:
 
 
 
-def _bearing_fields() -> dict[str, str]:
-    """The hardware kinds' bearing fields and the word that means no bearing from the table."""
-    return {k.bearing_field: next(p.default for p in k.params if p.name == k.bearing_field)
+def _bearing_fields() -> dict[str, tuple[str, ...]]:
+    """The hardware kinds' bearing fields and the words they take besides a bearing's name ("auto" is
+    resolved before the names are checked; the disks' "none" is custom disks)."""
+    return {k.bearing_field: tuple(dict.fromkeys([next(p.default for p in k.params if p.name == k.bearing_field),
+                                                  "auto"]))
             for k in KINDS.values() if k.bearing_field}

@@ -192,6 +192,33 @@ def test_auto_width_is_a_tenth_of_the_pitch_diameter_or_what_the_bearings_need()
         load_config(DEMO, ["flexspline.width=\"wide\""])
 
 
+def test_auto_disk_bearing_is_the_narrowest_that_fits():
+    from generator.bearings import BEARINGS, bearing
+    from generator.hardware import disk_circle, disk_diameter_range
+    gs = load_config(DEMO, ["wave_generator.type=dual-disk", "wave_generator.disk_bearing=auto"])
+    b = bearing(gs["wave_generator.disk_bearing"])
+    w0, r_m, t = gs.max_deformation, gs.neutral_radius, gs.wall_thickness
+    lo, hi = disk_diameter_range(w0, r_m, t)
+    # every bearing of the table a wrap angle can make the disks of is at least as wide
+    assert b.width == min(c.width for c in BEARINGS.values() if lo <= c.outside <= hi)
+    # its diameter fixed the wrap angle: the disk through the wall at 0 and +-C is the bearing
+    assert gs.wrap_angle_source == b.name
+    assert 2 * disk_circle(w0, r_m, t, math.radians(gs["wave_generator.wrap_angle"]))[1] == pytest.approx(b.outside)
+    m = build_model(gs)
+    assert m.wave_parts.bearing == b and gs["flexspline.width"] == 2 * b.width + m.wave_parts.gap
+    # with a wrap angle given, "auto" cannot choose: one line says what to give
+    with pytest.raises(ConfigError, match=r'^wave_generator.disk_bearing: "auto" picks the bearing .* wrap_angle = 25 '):
+        load_config(DEMO, ["wave_generator.type=dual-disk", "wave_generator.disk_bearing=auto",
+                           "wave_generator.wrap_angle=25"])
+    # the paper's flexspline wants disks of 153.6 to 157.9 mm: the table has none, so "auto" says so
+    with pytest.raises(ConfigError, match=r"^wave_generator.disk_bearing: no bearing of the table .* 153.59 to 157.92"):
+        load_config(PAPER, ["wave_generator.type=dual-disk", "wave_generator.disk_bearing=auto",
+                            "wave_generator.wrap_angle=\"auto\""])
+    # for another type "auto" is no mistake: the wrap angle only serves the comparisons
+    other = load_config(PAPER, ["wave_generator.disk_bearing=auto", "wave_generator.wrap_angle=\"auto\""])
+    assert other["wave_generator.disk_bearing"] == "none" and other["wave_generator.wrap_angle"] == 30.0
+
+
 # ------------------------------------------------------------------------------------------
 # issue 8: every type from the demo alone
 

@@ -119,8 +119,9 @@ class WaveGenerator:
         return cls.name
 
     @classmethod
-    def resolve_auto(cls, values: dict, gear_set_cls) -> dict:
-        """Replace the type's "auto" values in the validated `values` (all sections) in place.
+    def resolve_auto(cls, values: dict, gear_set_cls, raw: dict) -> dict:
+        """Replace the type's "auto" values in the validated `values` (all sections) in place;
+        `raw` is what the file and the overrides gave (a field absent there took its default).
 
         Returns {field: what fixed it}. Runs for every registered type, whichever is
         configured (the others' parameters are used by comparisons).

@@ -21,6 +21,48 @@ DUAL_DISK_WRAP_LIMIT = HALF_PI
 WRAP_MAX_DEG = 85.0
 
 
+def pick_disk_bearing(values: dict, gear_set_cls, required: bool) -> str | None:
+    """``disk_bearing = "auto"``: the narrowest bearing of the table that can be the disks, ties to the
+    wrap angle nearest 30 deg.
+
+    A bearing can be the disks where some wrap angle gives its outside diameter
+    (:func:`generator.hardware.disk_diameter_range`) and its bore (less printing.bearing_fit)
+    holds the eccentric journal round the input with two nozzle widths to spare (the limit
+    :meth:`generator.wave_generators.kinds.Disks.parts` applies). Narrowest first: two of them
+    side by side set the tooth ring's width. None where nothing fits (or the wall is not
+    sound yet, which the relations check reports); a ConfigError instead when `required`.
+    """
+    from ..bearings import BEARINGS
+    from ..hardware import disk_circle, disk_diameter_range, wrap_for_disk
+    from ..model import input_bore
+    gs = gear_set_cls(values)
+    try:
+        r_m, t = gs.neutral_radius, gs.wall_thickness
+    except TypeError:
+        return None
+    w0 = values["wave_generator"]["max_deformation"]
+    if not (0 < t < r_m and 0 < w0 < 0.1 * r_m):
+        return None
+    p = values["printing"]
+    hole = input_bore(gs).radius
+    dmin, dmax = disk_diameter_range(w0, r_m, t)
+    fits = []
+    for b in BEARINGS.values():
+        if not dmin <= b.outside <= dmax:
+            continue
+        C = wrap_for_disk(w0, r_m, t, b.outside)
+        e = disk_circle(w0, r_m, t, C)[0]
+        if round(b.bore - p["bearing_fit"], 4) / 2 > e + hole + 2 * p["nozzle"]:
+            fits.append((b.width, abs(math.degrees(C) - 30.0), b.name))
+    if fits:
+        return min(fits)[2]
+    if required:
+        raise ConfigError(f"wave_generator.disk_bearing: no bearing of the table can be this flexspline's disks "
+                          f"(they are {dmin:.2f} to {dmax:.2f} mm across, and the bore must hold the eccentric "
+                          f"journal round the input); allowed: \"none\" (custom disks of the theory's size)")
+    return None
+
+
 @register
 @dataclass(frozen=True)
 class DualDisk(WaveGenerator):
@@ -53,10 +95,29 @@ class DualDisk(WaveGenerator):
         return f"{cls.name}, C = {values['wrap_angle']:g}°"
 
     @classmethod
-    def resolve_auto(cls, values, gear_set_cls):
-        """wrap_angle = "auto": the wrap angle the disk bearing's outside diameter gives; a number is range-checked."""
+    def resolve_auto(cls, values, gear_set_cls, raw):
+        """wrap_angle = "auto": the wrap angle the disk bearing's outside diameter gives; a number is range-checked.
+
+        disk_bearing = "auto" first picks the bearing (:func:`pick_disk_bearing`), and the wrap
+        angle then follows its diameter; a wrap angle given as a number with it is refused.
+        """
         g = values["wave_generator"]
         C = g["wrap_angle"]
+        if g["disk_bearing"] == "auto":
+            mine = g["type"] == cls.name
+            if not isinstance(C, str) and "wrap_angle" in raw.get("wave_generator", {}):
+                if mine:
+                    raise ConfigError(f"wave_generator.disk_bearing: \"auto\" picks the bearing and the wrap angle its "
+                                      f"diameter gives, but wrap_angle = {C:g} is given; allowed: wrap_angle = "
+                                      f"\"auto\", or a bearing name")
+                g["disk_bearing"] = "none"
+            else:
+                name = pick_disk_bearing(values, gear_set_cls, required=mine)
+                g["disk_bearing"] = name or "none"
+                if name is None:
+                    g["wrap_angle"] = 30.0   # another type, or a mistake the relations check reports
+                    return {}
+                g["wrap_angle"] = C = "auto"
         if not isinstance(C, str):
             if not 0 <= C <= WRAP_MAX_DEG:
                 raise ConfigError(f"wave_generator.wrap_angle: must be 0 to 85 deg, or \"auto\", got {C!r}")

@@ -273,8 +273,9 @@ class Disks(HardwareKind):
     bearing_field = "disk_bearing"
     params = (
         Param("disk_bearing", "none", "the two disks of the dual-disk type; \"none\": disks of the theory's "
-              "diameter (machined, or a custom thin-section bearing)", kind=(str, int),
-              allowed="a bearing name from generator.bearings (e.g. 6814) or \"none\""),
+              "diameter (machined, or a custom thin-section bearing); \"auto\": the narrowest bearing of the "
+              "table that fits, its diameter fixing the wrap angle", kind=(str, int),
+              allowed="a bearing name from generator.bearings (e.g. 6814), \"auto\" or \"none\""),
     )
     print_use = "the eccentric hub; print upright"
 
