@@ -6,8 +6,8 @@ same way, in the same run. The floor is what OpenSCAD needs just to read and wri
 so the ratio says how much time the part's own SCAD (functions, 2D booleans, any CGAL 3D
 boolean) adds. Target: every printable part <= 2x its floor. The gear set's parts, then the kit's
 (the housing, motor mount, output hub, bearing spacer and the four fit coupons), then the wave
-generator of each of the five types (``--set wave_generator.type=...``; the dual-disk with a 21 mm
-tooth ring, as examples/demo.toml says) and the hand crank's input base (the motor mount with
+generator of each of the five types (``--set wave_generator.type=...`` alone; the dual-disk on a 21 mm
+tooth ring, the width examples/demo.toml's "auto" gives it) and the hand crank's input base (the motor mount with
 ``wave_generator.shaft = "hex"``), each type or variant the gear set does not already have. Then a clean ``make -j2 stl`` of the gear set, and with
 ``--against DIR`` (another checkout with its own .venv, e.g. an older commit) the same make
 there, in the same run, for the speed-up.
@@ -42,7 +42,7 @@ from generator.model import build_model  # noqa: E402
 PRINTED = ("flexspline", "circular_spline", "wave_generator", "spacer") + KIT_PARTS
 TARGET_RATIO = 2.0
 WAVE_TYPES = ("four-roller", "two-roller", "dual-disk", "cosine-cam", "elliptical")
-EXTRA = {"dual-disk": ["flexspline.width=21"]}
+EXTRA: dict[str, list[str]] = {}   # every type builds from the demo alone (the dual-disk's ring: width "auto")
 
 
 def child_cpu() -> float:

@@ -89,8 +89,8 @@ REFUSED = {
     "a rim too narrow for the housing's screws": (
         ["circular_spline.rim_width=0.8"], "circular_spline.rim_width: the housing's screw holes", False),
     "odd z2 - z1": (["circular_spline.teeth=101"], "circular_spline.teeth: must be greater than flexspline.teeth by 2, 4, 6 or 8", True),
-    "the demo's dual-disk is wider than the ring": (
-        ["wave_generator.type=\"dual-disk\""], "wave_generator.disk_bearing:", True),
+    "the demo's dual-disk on a ring narrower than its bearings (a width given)": (
+        ["wave_generator.type=\"dual-disk\"", "flexspline.width=20.5"], "wave_generator.disk_bearing:", True),
     "a wrap angle below 0.01 deg": (
         ["wave_generator.type=\"dual-disk\"", "wave_generator.disk_bearing=\"none\"", "wave_generator.wrap_angle=0.005",
          "flexspline.width=21"], "wave_generator.wrap_angle:", True),
@@ -116,7 +116,7 @@ ACCEPTED = {
     "z1 = 40, module 2, a smaller w0": ["flexspline.teeth=40", "circular_spline.teeth=42", "flexspline.module=2",
                                         "flexspline.material=\"TPU\"", "wave_generator.roller_bearing=\"auto\"",
                                         "wave_generator.max_deformation=0.8"],
-    "the dual-disk with its 21 mm ring": ["wave_generator.type=\"dual-disk\"", "flexspline.width=21"],
+    "the dual-disk, its ring as wide as its bearings need (width \"auto\")": ["wave_generator.type=\"dual-disk\""],
 }
 
 
@@ -189,6 +189,7 @@ gear_sets = st.fixed_dictionaries({
     "circular_spline.rim_width": st.sampled_from([None, 1.0, 3.0, 10.0]),
     "flexspline.wall_thickness": st.sampled_from([0.6, 1.2, 2.0]),
     "wave_generator.shaft": st.sampled_from(["d-shaft", "round", "hex"]),
+    "flexspline.width": st.sampled_from(["20", "\"auto\""]),   # auto: m z1 / 10, or what the bearings need
 })
 
 
@@ -203,7 +204,7 @@ def _overrides(g: dict) -> list[str]:
            f"wave_generator.max_deformation={g['wave_generator.max_deformation'] * m:g}",
            f"circular_spline.backlash={g['circular_spline.backlash']}",
            f"flexspline.wall_thickness={g['flexspline.wall_thickness']}",
-           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", "flexspline.width=20",
+           f"wave_generator.shaft=\"{g['wave_generator.shaft']}\"", f"flexspline.width={g['flexspline.width']}",
            # large gear sets too render here (the build volume's own refusal: test_maker_checks.py)
            "printing.build_x=2000", "printing.build_y=2000", "printing.build_z=2000"]
     if g["circular_spline.clearance"] is not None:

@@ -21,9 +21,8 @@ assembly.scad's deformed loft at the same angle (the project's model of the cup 
 generator), joined with the placed cup's undeformed hub; the placed cup itself is checked for
 its axis and for its bolt holes lining up with the output hub's at every angle.
 
-The dual-disk: the demo builds it with `--set wave_generator.type=dual-disk` and the 21 mm tooth
-ring its two 6814 bearings ask for (DUAL_DISK_WIDTH), until the model picks widths itself (issue
-8, another branch); then that override goes.
+Every type is the demo with `--set wave_generator.type=...` alone: the dual-disk's 21 mm tooth
+ring (for its two 6814 bearings) is what the demo's `flexspline.width = "auto"` gives it.
 """
 
 from __future__ import annotations
@@ -51,8 +50,7 @@ from test_kit import _circle_centre
 
 DEMO = EXAMPLES / "demo.toml"
 #: The least change that builds the dual-disk from the demo today (see the module docstring).
-DUAL_DISK_WIDTH = ["flexspline.width=21"]
-TYPES = {"four-roller": [], "two-roller": [], "dual-disk": DUAL_DISK_WIDTH, "cosine-cam": [], "elliptical": []}
+TYPES = {"four-roller": [], "two-roller": [], "dual-disk": [], "cosine-cam": [], "elliptical": []}
 PHASES = (0.0, 30.0, 90.0)
 #: Overlap two placed meshes may have without a designed fit [mm^3]: where two surfaces meet, the
 #: polygons of their circles (OpenSCAD's $fa/$fs, the hardware models' SAGITTA) and float32 STL
