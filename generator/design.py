@@ -110,12 +110,19 @@ class Design:
         Widened by ``min_backlash`` plus :attr:`conjugate_emitted_loss`, so the ring as
         emitted (:attr:`conjugate_rows`) with the flexspline as emitted keeps min_backlash.
         """
-        from .profiles.conjugate import conjugate_space
+        from .profiles.conjugate import LandError, conjugate_space, printable_land
         gs = self.gs
         try:
+            # The tip land with room for the rows' thinning, rounding and chords (< 5 p in all).
             return conjugate_space(gs, self.profile, curve=self.curve,
                                    min_backlash=gs["circular_spline.min_backlash"] + self.conjugate_emitted_loss,
-                                   widening=gs["circular_spline.widening"])
+                                   widening=gs["circular_spline.widening"],
+                                   min_land=printable_land(gs) + 5 * self.precision,
+                                   backlash=gs["circular_spline.backlash"])
+        except LandError as e:
+            raise GeometryError(f"circular_spline.backlash: {e} with {gs['circular_spline.backlash']:g} mm backlash "
+                                f"(wave generator {self.wave.name}); allowed: less backlash, a smaller "
+                                f"printing.nozzle, or another flexspline profile") from None
         except ValueError as e:
             raise GeometryError(f"flexspline.profile: {e} (wave generator {self.wave.name}); allowed: "
                                 f"another profile or its parameters, or a smaller max_deformation") from None
@@ -149,9 +156,10 @@ class Design:
         """How much backlash the emitted flexspline may lose against the exact one, and the ring's rows
         against their exact radii [mm].
 
-        * The flexspline's emitted tooth: chords between its ``points_per_flank`` points
-          bulge out of a concave flank (the double-arc's dedendum, the S tooth's): the
-          largest bulge along the circle, measured at seven points of every chord;
+        * The flexspline's emitted tooth: chords between its points bulge out of a concave
+          flank (the double-arc's dedendum, the S tooth's, an involute's root fillet): the
+          largest bulge along the circle where the CS can meet it
+          (:func:`generator.profiles.conjugate.outline_bulge`);
         * rounding (as :attr:`emitted_backlash_loss`): its profile points p / sqrt(2) over
           cos alpha, its placement radius p / 2 and three angles 3 p / 10, and the ring's
           rows (rho rounded by p / 2: along the circle at most p / 2 over cos alpha);
@@ -160,17 +168,10 @@ class Design:
         The thinning, the chords and the angle rounding of the ring's rows are put into the
         rows themselves (:attr:`conjugate_rows`).
         """
+        from .profiles.conjugate import outline_bulge
         p = self.precision
-        tooth = self.profile
-        n = self.gs["flexspline.points_per_flank"]
-        o = tooth.outline(n)
-        t = np.linspace(0.0, 1.0, 9)[1:-1, None, None]
-        on = (o[:-1] + t * (o[1:] - o[:-1])).reshape(-1, 2)
-        on = on[on[:, 0] > 0]
-        rho = np.hypot(on[:, 0], on[:, 1])
-        ok = (rho > tooth.root_radius + 1e-9) & (rho < tooth.tip_radius - 1e-9)
-        bulge = rho[ok] * (np.arctan2(on[ok, 0], on[ok, 1]) - tooth.half_angle(rho[ok]))
-        bulge = float(max(np.max(bulge, initial=0.0), 0.0))
+        bulge = outline_bulge(self.gs, self.profile, self.profile.outline(self.gs["flexspline.points_per_flank"]),
+                              self.curve)
         cos_min = 0.2   # cos alpha >= 0.2: contact pressure angles below 78 deg on either side
         rounding = (p / math.sqrt(2)) / cos_min + 0.5 * p + 3 * p / 10 + 0.5 * p / cos_min
         return bulge + rounding + self.table_interpolation_error
@@ -642,10 +643,9 @@ class Design:
         ring = dataclasses.replace(sp, rho=rows[:-1, 0], psi=np.radians(rows[:-1, 1]) + round(b, d) / (gs.module * gs.z2),
                                    tip_radius=float(rows[0, 0]), root_radius=float(rows[-1, 0]))
         tip = float(ring.thickness(ring.tip_radius))
-        if tip <= 0:
-            raise ConfigError(f"circular_spline.backlash: the conjugate ring's teeth come to a point at their tip "
-                              f"radius {ring.tip_radius:.4f} mm with {b:g} mm backlash; allowed: below "
-                              f"{b + tip * gs.module * gs.z2 / (2 * ring.tip_radius):.4f} mm")
+        if tip < sp.min_land - 5 * self.precision:   # the truncation keeps it: the emitted rows are checked
+            raise GeometryError(f"circular_spline.backlash: the conjugate ring's tip land is {tip:.4f} mm as emitted, "
+                                f"below {sp.min_land - 5 * self.precision:.4f} mm; allowed: less backlash")
         return ring
 
     # --- what a build warns about ------------------------------------------------------

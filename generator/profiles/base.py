@@ -26,12 +26,18 @@ Every profile gives
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
 #: Points of the dense flank used for the half-angle table of non-analytic profiles.
 DENSE_FLANK = 2001
+#: Default bound on the chord sag of the emitted outline [mm]: half of output.precision's default
+#: (:func:`generator.profiles.flexspline_profile` passes half the gear set's own precision).
+CHORD_TOLERANCE = 5e-5
+#: Points inside every chord at which its sag is measured while sampling.
+SAG_PROBES = 15
 
 
 def polar_half_angle(points: np.ndarray):
@@ -39,6 +45,7 @@ def polar_half_angle(points: np.ndarray):
     return np.hypot(points[..., 0], points[..., 1]), np.arctan2(points[..., 0], points[..., 1])
 
 
+@dataclass(frozen=True, eq=False)
 class ToothProfile:
     """An external tooth (the flexspline's). Subclasses give ``flank_points`` and the radii.
 
@@ -54,9 +61,7 @@ class ToothProfile:
 
     name = "abstract"
     internal = False
-
-    mod: float
-    teeth: int
+    # Every profile has the fields mod and teeth (its dataclass gives them).
 
     # --- to be given by a profile -----------------------------------------------------
     @property
@@ -118,13 +123,112 @@ class ToothProfile:
         """The right flank's last point (the tip corner), gear frame [mm]."""
         return self.flank_points(np.array([1.0]))[0][0]
 
-    def outline(self, points_per_flank: int = 12) -> np.ndarray:
-        """One tooth, root to root over the tip arc, counter-clockwise as :meth:`ExternalTooth.profile` [mm]."""
+    #: Bound on the distance between the exact outline and the chords of :meth:`outline` [mm].
+    chord_tolerance: float = field(default=CHORD_TOLERANCE, kw_only=True)
+    #: The largest tooth rotation lambda on the deformed curve [rad] (a callable, asked when the
+    #: outline is built), and the grid the emitted points are rounded to [mm]: see :meth:`flank_parameters`.
+    rotation_bound: object = field(default=None, kw_only=True, repr=False)
+    rounding: float = field(default=0.0, kw_only=True)
+
+    def _chords(self, s, t=None):
+        """Sag [mm] and lean [rad] of the chords between the flank points at s (see :meth:`flank_parameters`)."""
+        t = np.arange(1, SAG_PROBES + 1) / (SAG_PROBES + 1) if t is None else t
+        a, b = s[:-1], s[1:]
+        pa, _ = self.flank_points(a)
+        pb, _ = self.flank_points(b)
+        q, _ = self.flank_points((a[:, None] + t[None, :] * (b - a)[:, None]).ravel())
+        q = q.reshape(len(a), len(t), 2)
+        d = pb - pa
+        length = np.hypot(d[:, 0], d[:, 1])
+        cross = (q[..., 0] - pa[:, None, 0]) * d[:, None, 1] - (q[..., 1] - pa[:, None, 1]) * d[:, None, 0]
+        sag = np.abs(cross).max(axis=1) / length
+        e = 0.5 * (pa + pb)
+        lean = np.arctan2(e[:, 0] * d[:, 1] - e[:, 1] * d[:, 0], e[:, 0] * d[:, 0] + e[:, 1] * d[:, 1])
+        return sag, lean, length
+
+    def min_lean(self, length):
+        """The lean from the radial direction every emitted chord of this length needs [rad]:
+        the largest tooth rotation plus 0.05 deg, plus what rounding both ends to the
+        output grid can turn it by (sqrt(2) p / length); 0 where no rotation bound is set."""
+        if self.rotation_bound is None:
+            return np.zeros_like(np.asarray(length, float))
+        return self.rotation_bound() + math.radians(0.05) + math.sqrt(2.0) * self.rounding / np.asarray(length, float)
+
+    def flank_parameters(self, points_per_flank: int = 12, tolerance: float | None = None) -> np.ndarray:
+        """Flank parameters s of the emitted flank: ``points_per_flank`` equal steps, each chord then
+        cut until it lies within ``tolerance`` of the flank (default :attr:`chord_tolerance`).
+
+        The sag of the chord P(s_i) P(s_j) is the largest distance of the flank between them
+        from the chord's line, |(P(s) - P(s_i)) x (P(s_j) - P(s_i))| / |P(s_j) - P(s_i)|,
+        measured at SAG_PROBES equally spaced s inside it; a chord is cut (in s) while that
+        exceeds 0.95 ``tolerance`` (the probes miss the true largest by well under 5 %: the
+        sag is near a parabola over a chord; tests/test_profiles.py measures it independently).
+        A chord's sag falls with the square of its length, so one that sags by e is cut into
+        ceil(sqrt(e / 0.8 tolerance)) equal pieces (repeated until none exceeds): the points
+        crowd where the flank curves (its arcs, the S tooth's ends), straight pieces keep few.
+
+        Star-shaped on the deformed curve: OpenSCAD's rings need the polar angle to grow
+        along the outline of every tooth, turned by its lambda (|lambda| <= lambda_max). A
+        chord leaning towards the tooth axis by less than lambda_max from the radial direction
+        (its lean: the angle from the outward radial through its midpoint to the chord) would
+        turn back on some tooth. Where the exact flank is that steep (the S tooth about its
+        apex, whose tangent is radial), the chords there are merged (the point whose removal
+        leaves the steeper chord goes first) until each leans by :meth:`min_lean`; a chord is
+        only cut where all its pieces keep that lean. The sag of such a merged chord can exceed
+        ``tolerance``: :meth:`outline_sag` says what the outline keeps.
+        """
+        tol = float(self.chord_tolerance if tolerance is None else tolerance)
+        s = np.linspace(0.0, 1.0, max(2, int(points_per_flank)))
+        for _ in range(400):
+            sag, lean, length = self._chords(s)
+            # Steep chords: merge the steepest with a neighbour (never dropping the flank's ends).
+            bad = np.flatnonzero(lean < self.min_lean(length))
+            if len(bad):
+                i = int(bad[np.argmin(lean[bad] - self.min_lean(length[bad]))])
+                drops = [j for j in (i, i + 1) if 0 < j < len(s) - 1]
+                if not drops:
+                    raise ValueError(f"{self.name}: the flank is steeper than the teeth's rotation on the "
+                                     f"deformed curve allows (its polar angle would turn back)")
+
+                def margin(j):   # the smallest lean to spare of the chords about the removed point
+                    _, ln, le = self._chords(np.delete(s, j)[max(j - 2, 0):j + 2])
+                    return float(np.min(ln - self.min_lean(le)))
+                s = np.delete(s, max(drops, key=margin))
+                continue
+            over = np.flatnonzero(sag > 0.95 * tol)
+            new = []
+            for i in over:
+                k = int(np.ceil(np.sqrt(sag[i] / (0.8 * tol))))
+                piece = s[i] + (s[i + 1] - s[i]) * np.arange(0, k + 1) / k
+                _, pl, pn = self._chords(piece)
+                if np.all(pl >= self.min_lean(pn)):
+                    new.append(piece[1:-1])
+            if not new:
+                return s
+            s = np.sort(np.concatenate([s, *new]))
+        raise ValueError(f"{self.name}: the flank's chords do not reach {tol:g} mm")   # pragma: no cover
+
+    def outline_sag(self, points_per_flank: int = 12, tolerance: float | None = None) -> float:
+        """The largest sag of :meth:`outline`'s flank chords [mm] (the tolerance, or more where the
+        star-shape merged chords; probed as in :meth:`flank_parameters`, 64 points per chord)."""
+        s = self.flank_parameters(points_per_flank, tolerance)
+        return float(self._chords(s, np.arange(1, 64) / 64)[0].max())
+
+    def outline(self, points_per_flank: int = 12, tolerance: float | None = None) -> np.ndarray:
+        """One tooth, root to root over the tip arc, counter-clockwise as :meth:`ExternalTooth.profile` [mm].
+
+        The flank at :meth:`flank_parameters` (at least ``points_per_flank`` points, every chord
+        within ``tolerance`` of the flank), the tip arc in at least ``points_per_flank // 4``
+        equal steps and enough of them for the same bound: a chord of the angle d on the circle
+        r_a sags r_a (1 - cos(d / 2)) <= tolerance.
+        """
+        tol = float(self.chord_tolerance if tolerance is None else tolerance)
         n = max(2, int(points_per_flank))
-        right, _ = self.flank(n)
+        right, _ = self.flank_points(self.flank_parameters(n, tol))
         r_a = self.tip_radius
         psi_a = float(math.atan2(right[-1, 0], right[-1, 1]))
-        k_tip = max(2, n // 4)
+        d_max = 2.0 * math.acos(max(-1.0, 1.0 - tol / r_a))
+        k_tip = max(2, n // 4, int(math.ceil(2 * psi_a / d_max)) - 1)
         a = np.linspace(psi_a, -psi_a, k_tip + 2)[1:-1]
         tip = np.stack([r_a * np.sin(a), r_a * np.cos(a)], -1)
         return np.concatenate([right, tip, right[::-1] * np.array([-1.0, 1.0])])

@@ -40,8 +40,26 @@ normal offset of its boundary with its corners rounded), made non-increasing in 
 (a space that never widens outwards: the CS tooth thickens towards its root), with
 a radial wall above the flexspline tip corner's highest radius and the root circle
 ``clearance`` beyond the highest point the tooth reaches. The CS tip circle clears
-the flexspline root on the major axis by the same clearance, r_a2 = r_f1 + w0 + c,
-raised (if needed) until the CS tooth there is ``min_tip`` * m thick.
+the flexspline root on the major axis by the same clearance, r_a2 = r_f1 + w0 + c.
+
+The CS tooth's tip land (:func:`truncate_tip`). Between two swept spaces the CS tooth
+can come to a point: its arc thickness rho (2 pi / z2 - 2 psi(rho)), the ring's
+``backlash`` included (hd_circular_spline adds b / (m z2) to every half-angle), falls
+to zero towards its tip where neighbouring poses of the flexspline tooth sweep wide
+(an involute flexspline tooth, whose flanks thicken fast towards its root, does this
+on the demonstrator). As an involute gear whose tooth would be pointed is *topped*,
+the CS tooth is truncated: its tip circle is raised to the radius r_t where the land
+is ``min_land``,
+
+    r_t (2 pi / z2 - 2 psi(r_t) - 2 b / (m z2)) = min_land,
+
+psi linear between the circles as everywhere (the land grows outwards: psi never
+increases). The space above r_t is left as it was, so the flanks stay conjugate over
+the whole depth that is left; only the part of the CS tooth below r_t goes, where it
+would meet the flexspline tooth's flank near its root (the working depth shrinks by
+r_t - r_a2, and fewer teeth are engaged). ``min_land`` defaults to MIN_LAND m; the
+design (:attr:`generator.design.Design.conjugate_space`) asks for at least two nozzle
+widths (``printing.nozzle``), the thinnest wall a printer makes.
 """
 
 from __future__ import annotations
@@ -63,8 +81,9 @@ CIRCLES = 500
 FLANK_SAMPLES = 400
 #: Candidates of consecutive poses farther apart than this on the outline (sigma) are not linked.
 LINK_SIGMA = 0.05
-#: Smallest CS tooth thickness at its tip circle [module].
-MIN_TIP = 0.1
+#: Smallest CS tooth land (arc thickness on its tip circle) [module]: the customary floor
+#: against pointed teeth in gear design is some 0.2-0.4 m; this project's choice is 0.25 m.
+MIN_LAND = 0.25
 
 
 def _tooth_parts(profile: ToothProfile, r_m: float, n: int):
@@ -330,6 +349,15 @@ class ConjugateSpace:
     envelope: Envelope = field(repr=False)
     wave_generator: str = ""
     flexspline_profile: str = ""
+    #: The tip circle before the tip was truncated (r_f1 + w0 + clearance) [mm], and the land asked for [mm].
+    untruncated_tip_radius: float = math.nan
+    min_land: float = 0.0
+
+    @property
+    def truncation(self) -> float:
+        """How far the tip circle was raised to keep ``min_land`` [mm] (0: not truncated)."""
+        return max(0.0, self.tip_radius - self.untruncated_tip_radius) if math.isfinite(
+            self.untruncated_tip_radius) else 0.0
 
     name = "conjugate"
     internal = True
@@ -425,7 +453,8 @@ def _circles(r_lo, r_corner, r_top, n):
 def conjugate_space(gs, profile: ToothProfile, kind: str | None = None, curve=None, method: str = "equal-arc",
                     min_backlash: float | None = None, clearance: float | None = None,
                     circles: int = CIRCLES, poses: int = POSES, how: str = "sweep",
-                    widening: str = "normal") -> ConjugateSpace:
+                    widening: str = "normal", min_land: float | None = None,
+                    backlash: float = 0.0) -> ConjugateSpace:
     """The circular spline space conjugate to ``profile``'s motion on the gear set's (or ``kind``'s) wave generator.
 
     Parameters
@@ -442,6 +471,11 @@ def conjugate_space(gs, profile: ToothProfile, kind: str | None = None, curve=No
         contact of pressure angle alpha). ``"circle"``: psi_env + min_backlash / rho, the gap
         along every circle at least min_backlash (the measure of ``circular_spline.profile_shift
         = "auto"`` for involute rings, so the two compare like for like).
+    min_land : float, optional
+        The CS tooth's smallest land [mm] (:func:`truncate_tip`); default MIN_LAND m.
+    backlash : float
+        The ring's ``circular_spline.backlash`` [mm] for the land (the returned half-angles
+        are without it: hd_circular_spline adds it).
     """
     c = gs.values["circular_spline"]
     b = float(c["min_backlash"] if min_backlash is None else min_backlash)
@@ -494,11 +528,90 @@ def conjugate_space(gs, profile: ToothProfile, kind: str | None = None, curve=No
         raise ValueError("conjugate: the widened space has a gap")
     psi2[fin[-1] + 1:] = psi2[fin[-1]]
     psi2 = np.maximum.accumulate(psi2[::-1])[::-1]
-    # The CS tooth must keep some thickness at its tip: raise the tip circle where it would not.
-    th = grid * (2 * math.pi / gs.z2 - 2 * psi2)
-    k0 = int(np.argmax(th >= MIN_TIP * gs.module))
-    if th[k0] < MIN_TIP * gs.module:
-        raise ValueError("conjugate: no circular spline tooth is left between the swept spaces")
-    grid, psi2 = grid[k0:], psi2[k0:]
+    # The CS tooth keeps a land at its tip: truncated where it would be thinner.
+    land = MIN_LAND * gs.module if min_land is None else float(min_land)
+    grid, psi2 = truncate_tip(grid, psi2, gs.z2, land, backlash / (gs.module * gs.z2))
+    if grid[0] >= corner_r:
+        raise LandError(f"conjugate: the circular spline tooth is {land:.3f} mm thick only at {grid[0]:.4f} mm, "
+                         f"above the highest point of the flexspline tooth's flank ({corner_r:.4f} mm): "
+                         f"no working depth is left")
     return ConjugateSpace(gs.z2, gs.module, grid, psi2, float(grid[0]), top + b + cl, b, cl, env,
-                          curve.wave.name, profile.name)
+                          curve.wave.name, profile.name, float(r_a2), land)
+
+
+def outline_bulge(gs, profile: ToothProfile, outline: np.ndarray, curve=None, method: str = "equal-arc",
+                  clearance: float | None = None) -> float:
+    """How far the chords of an emitted tooth ``outline`` (gear frame) bulge out of the exact tooth,
+    along the circle, where the circular spline can meet them [mm].
+
+    At seven points of every chord of the right half, rho (psi_chord - psi(rho)) (positive: outside
+    the tooth, the chords of a concave flank); counted only at points that reach, at some pose
+    over the revolution (:func:`reaching_poses`, the tooth's own motion), beyond the CS tip circle
+    r_f1 + w0 + clearance before any truncation (the lowest it can be): below it there is no CS
+    tooth to meet (an involute tooth's root fillet, whose chords bulge most, stays there).
+    """
+    c = gs.values["circular_spline"]
+    cl = clearance if clearance is not None else c["clearance"]
+    cl = 0.25 * gs.module if cl is None else float(cl)
+    curve = curve if curve is not None else gs.curve()
+    t = np.linspace(0.0, 1.0, 9)[1:-1, None, None]
+    on = (outline[:-1] + t * (outline[1:] - outline[:-1])).reshape(-1, 2)
+    on = on[on[:, 0] > 0]
+    rho = np.hypot(on[:, 0], on[:, 1])
+    ok = (rho > profile.root_radius + 1e-9) & (rho < profile.tip_radius - 1e-9)
+    on, rho = on[ok], rho[ok]
+    bulge = rho * (np.arctan2(on[:, 0], on[:, 1]) - profile.half_angle(rho))
+    r_a2 = profile.root_radius + float(curve.wave.w(0.0)) + cl
+    out = bulge > 0
+    if not out.any():
+        return 0.0
+    ps = reaching_poses(ToothMotion(gs, curve, method), profile, r_a2)
+    R = np.hypot(*ps.apply(on[out] - np.array([0.0, curve.r_m])).transpose(2, 0, 1)).max(axis=0)
+    return float(np.max(bulge[out][R > r_a2 - 1e-9], initial=0.0))
+
+
+class LandError(ValueError):
+    """No circle of the space leaves the CS tooth its land (or the land only above the working depth)."""
+
+
+def printable_land(gs) -> float:
+    """The land a gear set's conjugate ring keeps [mm]: MIN_LAND m, and never below two nozzle
+    widths (``printing.nozzle``; the design's rule for every printed wall)."""
+    return max(MIN_LAND * gs.module, 2.0 * gs["printing.nozzle"])
+
+
+def truncate_tip(rho: np.ndarray, psi: np.ndarray, teeth: int, min_land: float, extra: float = 0.0):
+    """The space (rho, psi) with the CS tooth's tip circle raised until its land is ``min_land``.
+
+    The land on the circle rho is L(rho) = rho (2 pi / z - 2 (psi(rho) + extra)) [mm]
+    (``extra`` [rad] the ring's backlash half-angle b / (m z), added as hd_circular_spline
+    adds it), psi linear between the rows. Where L(rho_0) >= min_land nothing changes; else
+    the rows below the first circle where L reaches min_land are dropped and a row is put
+    at the radius where it is min_land (linear in rho between the two rows about it:
+    L is then quadratic in rho on that step, solved exactly). Raises ValueError where no
+    circle has the land.
+    """
+    rho, psi = np.asarray(rho, float), np.asarray(psi, float)
+    pitch = 2.0 * math.pi / teeth
+    th = rho * (pitch - 2.0 * (psi + extra))
+    if th[0] >= min_land:
+        return rho, psi
+    ok = np.flatnonzero(th >= min_land)
+    if not len(ok):
+        raise LandError(f"conjugate: the circular spline tooth between the swept spaces is nowhere "
+                         f"{min_land:.3f} mm thick (at most {th.max():.3f} mm)")
+    k = int(ok[0])
+    r0, r1, p0, p1 = rho[k - 1], rho[k], psi[k - 1], psi[k]
+    # L(r) = r (pitch - 2 extra - 2 (p0 + g (r - r0))), g = (p1 - p0) / (r1 - r0): a r^2 + b r + c = 0.
+    g = (p1 - p0) / (r1 - r0)
+    a2, b2, c2 = -2.0 * g, pitch - 2.0 * extra - 2.0 * (p0 - g * r0), -min_land
+    if abs(a2) < 1e-15:
+        r = -c2 / b2
+    else:
+        disc = math.sqrt(max(b2 * b2 - 4 * a2 * c2, 0.0))
+        roots = [(-b2 - disc) / (2 * a2), (-b2 + disc) / (2 * a2)]
+        r = min((x for x in roots if r0 - 1e-12 <= x <= r1 + 1e-12), key=lambda x: abs(x - r0), default=r1)
+    r = min(max(r, r0), r1)
+    if r >= r1:
+        return rho[k:], psi[k:]
+    return np.concatenate([[r], rho[k:]]), np.concatenate([[p0 + g * (r - r0)], psi[k:]])

@@ -83,6 +83,8 @@ class DoubleArcTooth(ToothProfile):
         s_ref* [m], the tooth thickness (arc) on the reference circle.
     addendum, dedendum : float
         h_a*, h_f* [m] from the reference circle.
+    chord_tolerance, rotation_bound, rounding :
+        Keywords of :class:`ToothProfile`: the emitted outline's chords (:meth:`ToothProfile.flank_parameters`).
     """
 
     mod: float

@@ -54,7 +54,11 @@ class InvoluteTooth(ToothProfile):
         _, _, r_t, _ = self.tooth.fillet_geometry()
         return np.where(rho >= r_t, self.tooth.half_angle(rho), super().half_angle(rho))
 
-    def outline(self, points_per_flank: int = 12) -> np.ndarray:
+    def outline(self, points_per_flank: int = 12, tolerance: float | None = None) -> np.ndarray:
+        """``ExternalTooth.profile``: today's points, so every involute output stays byte-identical
+        (``tolerance`` is not used). Its chords lie inside the convex involute (they only add
+        backlash, which the automatic x2 does not count on); only the concave root fillet's
+        chords bulge out, below the circle where the CS tooth reaches."""
         return self.tooth.profile(points_per_flank)
 
     # --- the flank, piece by piece ----------------------------------------------------

@@ -74,6 +74,8 @@ class STooth(ToothProfile):
         h_a*, h_f* [m] above and below the reference circle, at most 2 k n.
     tooth_difference : int
         z2 - z1 = 2 n.
+    chord_tolerance, rotation_bound, rounding :
+        Keywords of :class:`ToothProfile`: the emitted outline's chords (:meth:`ToothProfile.flank_parameters`).
     """
 
     mod: float
