@@ -128,3 +128,78 @@ def test_generic_outline_matches_involute_construction(paper):
     r = np.hypot(out[:, 0], out[:, 1])
     assert abs(r.max() - t.tip_radius) < 1e-9 and abs(r.min() - t.root_radius) < 1e-9
     assert isinstance(t, ExternalTooth)
+
+
+# --- the emitted outline: chord sag bounded, what the polygon loses within the auto x2's margin -------
+def _flank_to_polyline(points: np.ndarray, poly: np.ndarray) -> float:
+    """Largest distance of the points from the closed polygon's chords [mm] (shapely, independent of
+    the sampler's own probes)."""
+    import shapely
+    ring = shapely.LineString(np.concatenate([poly, poly[:1]]))
+    return float(shapely.distance(shapely.points(points), ring).max())
+
+
+def _loss_along_circles(poly: np.ndarray, prof, rho: np.ndarray) -> float:
+    """Largest rho (psi_polygon - psi_exact) on the circles rho [mm]: how far the polygon's right side
+    lies outside the exact tooth along the circle (the backlash it takes), from the exact crossing of
+    each chord with each circle (|P_a + t (P_b - P_a)| = rho, a quadratic in t)."""
+    right = poly[poly[:, 0] > 0]
+    a, d = right[:-1], right[1:] - right[:-1]
+    A = np.einsum("ij,ij->i", d, d)[:, None]
+    B = 2 * np.einsum("ij,ij->i", a, d)[:, None]
+    Cq = np.einsum("ij,ij->i", a, a)[:, None] - rho[None, :] ** 2
+    disc = np.sqrt(np.maximum(B * B - 4 * A * Cq, 0.0))
+    worst = -np.inf
+    for t in ((-B + disc) / (2 * A), (-B - disc) / (2 * A)):
+        hit = (t >= 0) & (t <= 1) & (B * B - 4 * A * Cq >= 0)
+        P = a[:, None, :] + t[..., None] * d[:, None, :]
+        psi = np.arctan2(P[..., 0], P[..., 1])
+        loss = np.where(hit, rho[None, :] * (psi - prof.half_angle(rho)[None, :]), -np.inf)
+        worst = max(worst, float(loss.max()))
+    return worst
+
+
+@pytest.mark.parametrize("example", ["paper", "demo"])
+@pytest.mark.parametrize("name", ["double-arc", "s-tooth"])
+def test_emitted_flank_sag_is_bounded(example, name):
+    """The outline's chords within chord_tolerance (half of output.precision) of the exact flank
+    (dense exact points against the polygon's chords), more only where the star shape merges
+    chords (the S tooth's radial apex), as outline_sag says; the design's emitted, rounded tooth
+    loses along the circles less than the automatic x2's emitted-loss margin (0.313 um for the
+    paper set), where the 12 equal steps of before lost 3.5 um (double-arc) and 10.9 um (S tooth)."""
+    import dataclasses
+    from generator.config import load_config
+    from generator.design import design_of
+    from pathlib import Path
+    gs = load_config(Path(__file__).resolve().parents[1] / "examples" / f"{example}.toml", [f"flexspline.profile={name}"])
+    prof = gs.profile
+    tol = prof.chord_tolerance
+    assert tol == pytest.approx(0.5 * gs["output.precision"])
+    exact, _ = prof.flank_points(np.linspace(0.0, 1.0, 40001))
+    free = dataclasses.replace(prof, rotation_bound=None)
+    assert _flank_to_polyline(exact, free.outline(12)) <= tol
+    star = prof.outline(12)
+    sag = prof.outline_sag(12)
+    assert _flank_to_polyline(exact, star) <= sag * 1.01 + 1e-12
+    assert len(star) > 2 * 12
+    d = design_of(gs)
+    emitted = d._emitted_profile + np.array([0.0, d.curve.r_m])
+    p = gs["output.precision"]
+    assert _flank_to_polyline(exact, emitted) <= sag + p / math.sqrt(2) + 1e-12
+    rho = np.linspace(prof.root_radius + 1e-6, prof.tip_radius - 1e-6, 3001)
+    loss = _loss_along_circles(emitted, prof, rho)
+    assert loss <= d.emitted_backlash_loss, (loss, d.emitted_backlash_loss)
+    # ... and the equal steps of before would not have been within it.
+    old = free.outline(12, tolerance=1.0)
+    assert _loss_along_circles(old, prof, rho) > d.emitted_backlash_loss
+
+
+def test_involute_outline_keeps_its_points(paper):
+    """The involute keeps today's points (byte-identical outputs): its chords lie inside the convex
+    involute (they lose no backlash) above the root fillet."""
+    a = InvoluteTooth(paper.tooth)
+    o = a.outline(12)
+    assert np.array_equal(o, paper.tooth.profile(12))
+    r_t = paper.tooth.fillet_geometry()[2]
+    rho = np.linspace(r_t + 1e-6, a.tip_radius - 1e-6, 2001)
+    assert _loss_along_circles(o, a, rho) <= 1e-12

@@ -73,11 +73,12 @@ def test_profile_parameters_reach_the_tooth():
 
 
 @pytest.mark.parametrize("example", [PAPER, DEMO])
-@pytest.mark.parametrize("profile", ["double-arc", "s-tooth"])
+@pytest.mark.parametrize("profile", ["double-arc", "s-tooth", "involute"])
 def test_check_passes_for_every_wave_generator(capsys, example, profile):
     for kind in WAVE_TYPES:
         extra = ["--set", "flexspline.width=21"] if (example, kind) == (DEMO, "dual-disk") else []
         code, out, err = _cli(capsys, "check", example, "--set", f"flexspline.profile={profile}",
+                              "--set", "circular_spline.profile=conjugate",
                               "--set", f"wave_generator.type={kind}", *extra)
         assert code == 0 and "OK: no tooth interferes" in out, (kind, out, err)
         assert f"conjugate to the {profile} teeth" in out
@@ -107,7 +108,8 @@ def _emitted_pair(example, profile, kind="four-roller"):
     """The gear set, its design, and the emitted ring's hole as circular_spline.scad builds it (points)."""
     from generator.design import design_of
     from generator.model import build_model, space_outline
-    gs = load_config(example, [f"flexspline.profile={profile}", f"wave_generator.type={kind}"])
+    gs = load_config(example, [f"flexspline.profile={profile}", "circular_spline.profile=conjugate",
+                               f"wave_generator.type={kind}"])
     m = build_model(gs)
     d = design_of(gs)
     places = d._decimals[0]
@@ -127,15 +129,24 @@ def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygo
     shapely.prepare(poly)
     if len(th.query(rs, predicate="intersects")[0]) or not shapely.contains_xy(poly, ring[:, 0], ring[:, 1]).all():
         return -1.0
-    d1 = th.query_nearest(shapely.points(ring), return_distance=True)[1]
-    d1 = d1.min()
+    # Nearest neighbours within a bound only (a bounded search is fast), the bound growing until
+    # some are found.
+    def nearest(tree, pts):
+        geoms = shapely.points(pts)
+        for cap in (0.02, 0.3, 3.0):
+            d = tree.query_nearest(geoms, max_distance=cap, return_distance=True)[1]
+            if len(d):
+                return d.min()
+        return tree.query_nearest(geoms, return_distance=True)[1].min()
+
+    d1 = nearest(th, ring)
     # Hole vertices farther out than the ring's highest point plus d1 cannot be nearer.
     near = hole[np.hypot(hole[:, 0], hole[:, 1]) <= np.hypot(ring[:, 0], ring[:, 1]).max() + d1]
-    d2 = shapely.STRtree(rs).query_nearest(shapely.points(near), return_distance=True)[1] if len(near) else [d1]
+    d2 = [nearest(shapely.STRtree(rs), near)] if len(near) else [d1]
     return float(min(d1, np.min(d2)))
 
 
-@pytest.mark.parametrize("example, profile", [(PAPER, "s-tooth"), (DEMO, "double-arc")])
+@pytest.mark.parametrize("example, profile", [(PAPER, "s-tooth"), (DEMO, "double-arc"), (DEMO, "involute")])
 def test_emitted_data_does_not_overlap_at_72_phases(example, profile):
     """The hole circular_spline.scad builds from the emitted rows, and the deformed flexspline
     tooth_ring.scad builds from the emitted profile and table, at 72 wave generator angles:
@@ -165,18 +176,22 @@ def _svg_loops(path: Path) -> list[np.ndarray]:
             for part in re.split(r"[Mm]", d) if part.strip()]
 
 
-@pytest.mark.parametrize("example, profile", [(PAPER, "s-tooth"), (DEMO, "double-arc")])
-def test_rendered_conjugate_parts(capsys, tmp_path, example, profile):
+@pytest.mark.parametrize("example, profile, angles", [
+    (PAPER, "s-tooth", (0.0, 37.5, 95.0, 212.5)), (DEMO, "double-arc", (0.0, 37.5, 95.0, 212.5)),
+    (DEMO, "involute", tuple(5.0 * k for k in range(72)))])
+def test_rendered_conjugate_parts(capsys, tmp_path, example, profile, angles):
     """Every generated file of a conjugate gear set evaluates in OpenSCAD with every assert, and the
     circular spline and the deformed flexspline as OpenSCAD exports them (profile_2d SVG) do not
-    overlap at four wave generator angles: their boundaries at least min_backlash apart, as the
-    emitted data say to 1 um (the SVG's six digits: 0.05 um at these radii)."""
+    overlap at the given wave generator angles (all 72 for the demo's involute teeth in their
+    truncated conjugate ring): their boundaries at least min_backlash apart, as the emitted data
+    say to 1 um (the SVG's six digits: 0.05 um at these radii)."""
     from openscad_util import needs_openscad, render
     if needs_openscad.args[0]:
         pytest.skip("openscad is not on PATH")
     from test_design import evaluate_all
     folder = tmp_path / "out"
-    assert _cli(capsys, "scad", example, "--out", str(folder), "--set", f"flexspline.profile={profile}")[0] == 0
+    assert _cli(capsys, "scad", example, "--out", str(folder), "--set", f"flexspline.profile={profile}",
+                "--set", "circular_spline.profile=conjugate")[0] == 0
     assert "space_profile = hd_circ_space" in (folder / "circular_spline.scad").read_text()
     # main's generated files set $vpr/$vpt/$vpd, and OpenSCAD 2021.01 warns about them on every CSG
     # export ("Viewall and autocenter disabled in favor of $vp*", also for involute gear sets on
@@ -189,10 +204,30 @@ def test_rendered_conjugate_parts(capsys, tmp_path, example, profile):
     hole = max(_svg_loops(tmp_path / "cs.svg"), key=len)           # the toothed hole (the rim's circle is coarse)
     assert abs(np.hypot(*hole.T).min() - np.hypot(*hole_py.T).min()) < 1e-4
     b = gs["circular_spline.min_backlash"]
-    for angle in (0.0, 37.5, 95.0, 212.5):
+    for angle in angles:
         render(folder / "flexspline_assembled.scad", tmp_path / "fs.svg", "profile_2d=true",
                f"wave_generator_angle={angle}")
         outer = max(_svg_loops(tmp_path / "fs.svg"), key=lambda p: np.hypot(*p.T).max())
         gap = boundary_gap(hole, outer)
         assert gap >= b, (angle, gap, b)
         assert gap == pytest.approx(boundary_gap(hole_py, d._emitted_ring(angle)), abs=1e-3), angle
+
+
+def test_demo_involute_conjugate_report(capsys, tmp_path):
+    """hdgear report on the demo's involute/conjugate gear set: the four pairs side by side, none
+    refused (the involute teeth's ring is truncated to a printable land, not refused)."""
+    code, out, err = _cli(capsys, "report", DEMO, "--out", str(tmp_path / "r"), "--set", "circular_spline.profile=conjugate")
+    assert code == 0, err
+    text = (tmp_path / "r" / "report.md").read_text()
+    for pair in ("involute/involute", "involute/conjugate", "double-arc/conjugate", "s-tooth/conjugate"):
+        assert f"| {pair} |" in text
+    assert "cannot be built" not in text
+
+
+def test_no_land_is_one_line(capsys):
+    """A ring whose CS tooth has the printable land nowhere (a 1.5 mm nozzle: 3 mm lands on 1 mm
+    teeth) is one error line, exit 2."""
+    code, out, err = _cli(capsys, "check", DEMO, "--set", "circular_spline.profile=conjugate",
+                          "--set", "printing.nozzle=1.5")
+    assert code == 2 and out == "" and err.count("\n") == 1, err
+    assert err.startswith("hdgear: error: circular_spline.backlash: conjugate: the circular spline tooth"), err

@@ -157,3 +157,53 @@ def test_contact_count_matches_polygon_distances():
     for i in near[:: max(1, len(near) // 12)]:
         d = shapely.Polygon(X[i]).distance(cs_solid)
         assert b - 1e-4 <= d <= res.backlash_min[0, i] + 1e-6
+
+
+def test_truncate_tip_keeps_the_land_and_the_space_above():
+    """truncate_tip on a made-up space: the new tip circle is where the land (the backlash half-angle
+    added) is min_land, recomputed from the interpolated half-angle; above it nothing moves."""
+    z, extra = 102, 0.2 / (1.0 * 102)
+    rho = np.linspace(50.0, 52.0, 41)
+    psi = 0.5 * (2 * np.pi / z) - 0.9 / rho * (rho - 49.95)        # land grows outwards from about 0
+    land = lambda r, p: r * (2 * np.pi / z - 2 * (p + extra))      # noqa: E731
+    assert land(rho[0], psi[0]) < 0.8 < land(rho[-1], psi[-1])
+    r2, p2 = C.truncate_tip(rho, psi, z, 0.8, extra)
+    assert land(r2[0], np.interp(r2[0], rho, psi)) == pytest.approx(0.8, abs=1e-12)
+    assert p2[0] == pytest.approx(np.interp(r2[0], rho, psi), abs=1e-15)
+    assert np.array_equal(r2[1:], rho[rho > r2[0]]) and np.array_equal(p2[1:], psi[rho > r2[0]])
+    assert np.all(land(rho[rho < r2[0]], psi[rho < r2[0]]) < 0.8)
+    # Nothing to do where the tip already has its land; an impossible land is one error.
+    same = C.truncate_tip(r2, p2, z, 0.5, extra)
+    assert same[0] is r2 or np.array_equal(same[0], r2)
+    with pytest.raises(C.LandError, match="nowhere"):
+        C.truncate_tip(rho, psi, z, 5.0, extra)
+
+
+def test_demo_involute_conjugate_ring_is_truncated(demo):
+    """The demo's involute/conjugate ring: its CS teeth come to a point at r_f1 + w0 + c with the
+    0.2 mm backlash; the design raises the tip circle until the land as emitted (the rows plus the
+    backlash, as hd_circular_spline builds it) is two nozzle widths, and keeps the conjugate
+    space above it."""
+    from generator.config import load_config
+    from generator.design import design_of
+    gs = load_config("examples/demo.toml", ["circular_spline.profile=conjugate"])
+    d = design_of(gs)
+    ring = d.circular_spline
+    sp = d.conjugate_space
+    land = C.printable_land(gs)
+    assert land == pytest.approx(2 * gs["printing.nozzle"])
+    assert sp.truncation > 0.3 and sp.untruncated_tip_radius == pytest.approx(
+        d.profile.root_radius + 1.0 + 0.25 * gs.module)
+    # The emitted rows, the backlash added: the land at the tip radius.
+    rows = d.conjugate_rows
+    b = gs["circular_spline.backlash"]
+    tip_land = rows[0, 0] * (2 * np.pi / gs.z2 - 2 * (np.radians(rows[0, 1]) + b / (gs.module * gs.z2)))
+    assert land <= tip_land < land + 0.01
+    assert ring.thickness(ring.tip_radius) == pytest.approx(tip_land, abs=1e-9)
+    # Without the truncation the same space (with the backlash) would be pointed at its old tip.
+    full = C.conjugate_space(gs, d.profile, curve=d.curve, min_backlash=sp.min_backlash, min_land=-np.inf)
+    psi0 = full.half_angle(full.tip_radius) + b / (gs.module * gs.z2)
+    assert full.tip_radius * (2 * np.pi / gs.z2 - 2 * psi0) <= 0
+    # Above the new tip the space is the untruncated one (conjugate where the teeth still meet).
+    r = np.linspace(sp.tip_radius, sp.rho[-1], 200)
+    assert np.max(np.abs(sp.half_angle(r) - full.half_angle(r))) < 1e-12
