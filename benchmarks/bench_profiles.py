@@ -2,7 +2,9 @@
 
 Run as ``.venv/bin/python benchmarks/bench_profiles.py``. Targets: the conjugate space
 (envelope by the sweep, widened) < 2 s; the 72-phase sweep of a profile pair < 1 s.
-Reports, does not gate (the machine is shared).
+Reports, does not gate (the machine is shared): each figure is the best of three runs, in
+CPU seconds of this process (what the work costs; on a loaded machine the wall clock adds
+the time spent waiting for a core), the wall clock beside it.
 """
 
 from __future__ import annotations
@@ -20,39 +22,44 @@ from generator.profiles import conjugate as C  # noqa: E402
 from generator.profiles import mesh as PM  # noqa: E402
 
 
+def _timed(into: list, f, *args):
+    """Call f(*args), appending (CPU seconds, wall seconds) to `into`; returns f's value."""
+    c, w = time.process_time(), time.perf_counter()
+    out = f(*args)
+    into.append((time.process_time() - c, time.perf_counter() - w))
+    return out
+
+
+def _fig(times: list, target: float) -> str:
+    cpu, wall = min(t[0] for t in times), min(t[1] for t in times)
+    return f"{cpu:5.2f} s CPU, {wall:5.2f} s wall (target < {target:g} s: {'PASS' if cpu < target else 'FAIL'})"
+
+
 def main() -> int:
     gs = load_config(ROOT / "examples" / "paper.toml")
     runs = 3
     print(f"paper set, best of {runs} runs:")
     for name in ("involute", "double-arc", "s-tooth"):
         fs = flexspline_profile(gs, name)
-        t_env = t_sw = float("inf")
+        env, sw = [], []
         for _ in range(runs):
-            t = time.perf_counter()
-            sp = C.conjugate_space(gs, fs)
-            t_env = min(t_env, time.perf_counter() - t)
-            t = time.perf_counter()
-            PM.sweep_pair(gs, fs, sp, 72)
-            t_sw = min(t_sw, time.perf_counter() - t)
-        print(f"{name:10s} conjugate envelope {t_env:6.2f} s (target < 2 s: {'PASS' if t_env < 2 else 'FAIL'})   "
-              f"72-phase sweep {t_sw:6.2f} s (target < 1 s: {'PASS' if t_sw < 1 else 'FAIL'})")
-    # Through the design, as every command meets it: the ring as emitted (envelope, widening,
-    # thinned rows), and hdgear check's 72-phase sweep on it (generator/analysis/meshing.py).
+            sp = _timed(env, C.conjugate_space, gs, fs)
+            _timed(sw, PM.sweep_pair, gs, fs, sp, 72)
+        print(f"{name:10s} conjugate envelope {_fig(env, 2)}   72-phase sweep {_fig(sw, 1)}")
+    # Through the design, as every command meets it: the ring as emitted (the outline's bulge,
+    # envelope, widening, tip truncation, thinned rows), and hdgear check's 72-phase sweep on it
+    # (generator/analysis/meshing.py).
     from generator.analysis.meshing import sweep
     from generator.design import design_of
     print("paper set through the design (flexspline.profile = ..., circular_spline.profile = \"conjugate\"):")
-    for name in ("double-arc", "s-tooth"):
-        t_ring = t_sw = float("inf")
+    for name in ("involute", "double-arc", "s-tooth"):
+        ring, sw = [], []
         for _ in range(runs):
-            g = load_config(ROOT / "examples" / "paper.toml", [f"flexspline.profile={name}"])
-            t = time.perf_counter()
-            design_of(g).circular_spline
-            t_ring = min(t_ring, time.perf_counter() - t)
-            t = time.perf_counter()
-            sweep(g, 72)
-            t_sw = min(t_sw, time.perf_counter() - t)
-        print(f"{name:10s} conjugate ring     {t_ring:6.2f} s (target < 2 s: {'PASS' if t_ring < 2 else 'FAIL'})   "
-              f"check's sweep  {t_sw:6.2f} s (target < 1 s: {'PASS' if t_sw < 1 else 'FAIL'})")
+            g = load_config(ROOT / "examples" / "paper.toml", [f"flexspline.profile={name}",
+                                                             "circular_spline.profile=conjugate"])
+            _timed(ring, lambda: design_of(g).circular_spline)
+            _timed(sw, sweep, g, 72)
+        print(f"{name:10s} conjugate ring     {_fig(ring, 2)}   check's sweep  {_fig(sw, 1)}")
     return 0
 
 
