@@ -154,7 +154,8 @@ class ToothProfile:
             return np.zeros_like(np.asarray(length, float))
         return self.rotation_bound() + math.radians(0.05) + math.sqrt(2.0) * self.rounding / np.asarray(length, float)
 
-    def flank_parameters(self, points_per_flank: int = 12, tolerance: float | None = None) -> np.ndarray:
+    def flank_parameters(self, points_per_flank: int = 12, tolerance: float | None = None,
+                         star: bool = True) -> np.ndarray:
         """Flank parameters s of the emitted flank: ``points_per_flank`` equal steps, each chord then
         cut until it lies within ``tolerance`` of the flank (default :attr:`chord_tolerance`).
 
@@ -179,20 +180,22 @@ class ToothProfile:
         """
         tol = float(self.chord_tolerance if tolerance is None else tolerance)
         s = np.linspace(0.0, 1.0, max(2, int(points_per_flank)))
+        need = self.min_lean if star else (lambda length: np.full_like(np.asarray(length, float), -np.inf))
         for _ in range(400):
             sag, lean, length = self._chords(s)
             # Steep chords: merge the steepest with a neighbour (never dropping the flank's ends).
-            bad = np.flatnonzero(lean < self.min_lean(length))
+            bad = np.flatnonzero(lean < need(length))
             if len(bad):
-                i = int(bad[np.argmin(lean[bad] - self.min_lean(length[bad]))])
+                i = int(bad[np.argmin(lean[bad] - need(length[bad]))])
                 drops = [j for j in (i, i + 1) if 0 < j < len(s) - 1]
                 if not drops:
-                    raise ValueError(f"{self.name}: the flank is steeper than the teeth's rotation on the "
-                                     f"deformed curve allows (its polar angle would turn back)")
+                    # Even the chord to the flank's end is too steep: no sampling keeps this tooth
+                    # star-shaped; the sag-bounded one goes on (the design's ring check refuses it).
+                    return self.flank_parameters(points_per_flank, tol, star=False)
 
                 def margin(j):   # the smallest lean to spare of the chords about the removed point
                     _, ln, le = self._chords(np.delete(s, j)[max(j - 2, 0):j + 2])
-                    return float(np.min(ln - self.min_lean(le)))
+                    return float(np.min(ln - need(le)))
                 s = np.delete(s, max(drops, key=margin))
                 continue
             over = np.flatnonzero(sag > 0.95 * tol)
@@ -201,12 +204,12 @@ class ToothProfile:
                 k = int(np.ceil(np.sqrt(sag[i] / (0.8 * tol))))
                 piece = s[i] + (s[i + 1] - s[i]) * np.arange(0, k + 1) / k
                 _, pl, pn = self._chords(piece)
-                if np.all(pl >= self.min_lean(pn)):
+                if np.all(pl >= need(pn)):
                     new.append(piece[1:-1])
             if not new:
                 return s
             s = np.sort(np.concatenate([s, *new]))
-        raise ValueError(f"{self.name}: the flank's chords do not reach {tol:g} mm")   # pragma: no cover
+        return s   # pragma: no cover - 400 rounds: the design's checks judge what there is
 
     def outline_sag(self, points_per_flank: int = 12, tolerance: float | None = None) -> float:
         """The largest sag of :meth:`outline`'s flank chords [mm] (the tolerance, or more where the
