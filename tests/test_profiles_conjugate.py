@@ -207,3 +207,33 @@ def test_demo_involute_conjugate_ring_is_truncated(demo):
     # Above the new tip the space is the untruncated one (conjugate where the teeth still meet).
     r = np.linspace(sp.tip_radius, sp.rho[-1], 200)
     assert np.max(np.abs(sp.half_angle(r) - full.half_angle(r))) < 1e-12
+
+
+@pytest.mark.parametrize("kind", WAVE_TYPES)
+def test_conjugate_pairs_never_fewer_at_the_major_axis(paper, kind):
+    """Issue 10's count at the major axis of the paper set, on every wave generator: teeth within
+    min_backlash + 5 um, each conjugate space built for that wave generator, never fewer than the
+    involute pair's on the same teeth (today's ring, x2 "auto")."""
+    b = paper["circular_spline.min_backlash"]
+    inv = PM.evaluate_pair(paper, flexspline_profile(paper, "involute"), InvoluteSpace(M.circular_spline(paper)),
+                           [0.0], kind=kind)
+    n_inv = int(inv.contact_count(b + PM.CONTACT_BAND)[0])
+    assert n_inv > 0
+    for name in ("involute", "double-arc", "s-tooth"):
+        fs = flexspline_profile(paper, name)
+        sp = C.conjugate_space(paper, fs, kind=kind)
+        n = int(PM.evaluate_pair(paper, fs, sp, [0.0], kind=kind).contact_count(b + PM.CONTACT_BAND)[0])
+        assert n >= n_inv, (kind, name, n, n_inv)
+
+
+def test_built_rings_never_fewer_at_the_major_axis(paper):
+    """The same on the rings as hdgear scad builds them (hdgear report's pairs: the widening for the
+    emitted geometry, the printable land, the rows, the backlash)."""
+    from generator.analysis.profile_pairs import compare_pairs
+    res = compare_pairs(paper)
+    assert not res["refused"]
+    by = {r["pair"]: r for r in res["rows"]}
+    ref = by["involute/involute"]["contact0"]
+    for pair in ("involute/conjugate", "double-arc/conjugate", "s-tooth/conjugate"):
+        assert by[pair]["contact0"] >= ref, (pair, by[pair]["contact0"], ref)
+        assert by[pair]["max_penetration_mm"] == 0
