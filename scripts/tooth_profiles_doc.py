@@ -250,6 +250,65 @@ def envelope_figure(gs):
     plt.close(fig)
 
 
+def _design(path, fs, kind="four-roller"):
+    from generator.design import design_of
+    ov = [f"flexspline.profile={fs}", "circular_spline.profile=conjugate", f"wave_generator.type={kind}"]
+    return design_of(load_config(path, ov))
+
+
+def emitted_table() -> str:
+    """The emitted flexspline outline: points, chord sag, and what it takes from the backlash."""
+    import dataclasses
+    out = ["| gear set | profile | points per flank (12 asked) | chord sag of the outline [nm] (tolerance) | "
+           "emitted, rounded polygon outside the exact tooth, along circles [µm] | the automatic x2's emitted-loss "
+           "margin [µm] | the same polygon at 12 equal steps [µm] |", "|---|---|---|---|---|---|---|"]
+    for ex in ("paper", "demo"):
+        for fs in ("double-arc", "s-tooth"):
+            d = _design(ROOT / "examples" / f"{ex}.toml", fs)
+            prof = d.profile
+            n = d.gs["flexspline.points_per_flank"]
+            em = d._emitted_profile + np.array([0.0, d.curve.r_m])
+            old = dataclasses.replace(prof, rotation_bound=None).outline(n, tolerance=1.0)
+            out.append(f"| {ex} | {fs} | {len(prof.flank_parameters(n))} | {1e6 * prof.outline_sag(n):.1f} "
+                       f"({1e6 * prof.chord_tolerance:.0f}) | {1e3 * C.outline_bulge(d.gs, prof, em, d.curve):.3f} | "
+                       f"{1e3 * d.emitted_backlash_loss:.3f} | {1e3 * C.outline_bulge(d.gs, prof, old, d.curve):.3f} |")
+    return "\n".join(out)
+
+
+def truncation_table() -> str:
+    """The CS tooth's tip as the design builds it: where its land would be, where it is."""
+    out = ["| gear set | flexspline profile | land asked [mm] | r_f1 + w0 + c [mm] | land there, with the backlash "
+           "[mm] | tip circle as built [mm] | land as emitted [mm] | working depth kept [mm] (of) |",
+           "|---|---|---|---|---|---|---|---|"]
+    for ex in ("paper", "demo"):
+        for fs in ("involute", "double-arc", "s-tooth"):
+            d = _design(ROOT / "examples" / f"{ex}.toml", fs)
+            gs, sp, ring = d.gs, d.conjugate_space, d.circular_spline
+            b = gs["circular_spline.backlash"]
+            full = C.conjugate_space(gs, d.profile, curve=d.curve, min_backlash=sp.min_backlash, min_land=-np.inf)
+            r0 = full.tip_radius
+            land0 = r0 * (2 * math.pi / gs.z2 - 2 * (full.half_angle(r0) + b / (gs.module * gs.z2)))
+            top = sp.root_radius - sp.clearance - sp.min_backlash
+            out.append(f"| {ex} | {fs} | {C.printable_land(gs):.3f} | {r0:.4f} | {land0:.3f} | {ring.tip_radius:.4f} | "
+                       f"{float(ring.thickness(ring.tip_radius)):.3f} | {top - ring.tip_radius:.3f} ({top - r0:.3f}) |")
+    return "\n".join(out)
+
+
+def built_table(path) -> str:
+    """The four pairs on the rings as hdgear scad builds them (hdgear report's table)."""
+    from generator.analysis.profile_pairs import compare_pairs
+    gs = load_config(path)
+    res = compare_pairs(gs)
+    out = [f"| pair | engaged at φ = 0 | within min_backlash + 5 µm at φ = 0 | within 5 µm of its own smallest at "
+           f"φ = 0 | within min_backlash + 5 µm over 72 phases | smallest backlash over 72 phases [µm] | worst "
+           f"interference [µm] |", "|---|---|---|---|---|---|---|"]
+    for r in res["rows"]:
+        out.append(f"| {r['pair']} | {r['engaged0']} | {r['contact0']} | {r['own0']} | {r['contact_min']}–"
+                   f"{r['contact_max']} | {1e3 * r['min_backlash_mm']:.3f} | {1e3 * r['max_penetration_mm']:.3f} |")
+    out += [f"| {r['pair']} | refused: {r['error']} | | | | | |" for r in res["refused"]]
+    return "\n".join(out) + "\n\n" + "\n".join(f"* {f}" for f in res["findings"])
+
+
 def replace(text: str, tag: str, body: str) -> str:
     a, b = f"<!-- {tag} -->", f"<!-- /{tag} -->"
     i, j = text.index(a) + len(a), text.index(b)
@@ -271,6 +330,10 @@ def main() -> int:
                    + "\n\n" + findings(demo, drows))
     text = replace(text, "agreement", agreement(gs))
     text = replace(text, "kappa", kappa_table(ROOT / "examples" / "paper.toml"))
+    text = replace(text, "emitted", emitted_table())
+    text = replace(text, "truncation", truncation_table())
+    text = replace(text, "built-paper", built_table(ROOT / "examples" / "paper.toml"))
+    text = replace(text, "built-demo", built_table(ROOT / "examples" / "demo.toml"))
     DOC.write_text(text, encoding="utf-8")
     print(text[text.index("<!-- measured -->"):])
     return 0
