@@ -20,7 +20,9 @@ Every profile gives
 * ``half_angle(rho)``: half the angular width of the solid tooth (external) or of the
   space (internal) at radius rho [rad]; ``thickness(rho)`` and ``space_width(rho)``
   are the arcs 2 rho psi and rho (2 pi / z) - 2 rho psi (external; swapped for internal);
-* ``outline(n)``: one closed tooth outline, root to root over the tip (external).
+* ``outline(n)``: one closed tooth outline, root to root over the tip (external): at least
+  n points per flank, every chord within ``chord_tolerance`` of the flank, star-shaped for the
+  teeth's largest rotation on the deformed curve (:meth:`ToothProfile.flank_parameters`).
 """
 
 from __future__ import annotations
