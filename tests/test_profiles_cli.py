@@ -79,7 +79,7 @@ def test_check_passes_for_every_wave_generator(capsys, example, profile):
     for kind in WAVE_TYPES:
         code, out, err = _cli(capsys, "check", example, "--set", f"flexspline.profile={profile}",
                               "--set", "circular_spline.profile=conjugate",
-                              "--set", f"wave_generator.type={kind}", *extra)
+                              "--set", f"wave_generator.type={kind}")
         assert code == 0 and "OK: no tooth interferes" in out, (kind, out, err)
         assert f"conjugate to the {profile} teeth" in out
 

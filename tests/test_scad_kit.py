@@ -211,13 +211,14 @@ def test_coupon_teeth_sectors_are_the_whole_rings(tmp_path, sets):
     and a conjugate one (space_profile)."""
     from generator.config import load_config
     from generator.emit.scad import emit
+    from generator.layout import scad_file
     from generator.model import build_model
     trimesh = pytest.importorskip("trimesh")
     from openscad_util import render
     model = build_model(load_config(ROOT / "examples" / "demo.toml", sets))
     assert (model.cs_space is None) == (not sets)
     emit(model, tmp_path)
-    src = (tmp_path / "coupon_teeth.scad").read_text()
+    src = (tmp_path / scad_file("coupon_teeth")).read_text()
     whole, n1 = re.subn(r"^flex_teeth_near_x = .*?;$", "flex_teeth_near_x = hd_tooth_ring_points(hd_tooth_profile, flex_round);",
                         src, count=1, flags=re.M | re.S)
     clearance = None if sets else re.search(r"hd_circ_profile_shift, b,\s*([0-9.]+), flank_steps", src).group(1)
@@ -229,9 +230,10 @@ def test_coupon_teeth_sectors_are_the_whole_rings(tmp_path, sets):
     whole, n2 = re.subn(r"difference\(\) \{   // hd_circular_spline2d\(\).*?\n            \}\n", cs + "\n", whole,
                         count=1, flags=re.S)
     assert n1 == 1 and n2 == 1, (n1, n2)
-    (tmp_path / "whole.scad").write_text(whole)
-    render(tmp_path / "coupon_teeth.scad", tmp_path / "near.stl")
-    render(tmp_path / "whole.scad", tmp_path / "whole.stl")
+    whole_scad = (tmp_path / scad_file("coupon_teeth")).with_name("whole.scad")   # beside it: the same paths
+    whole_scad.write_text(whole)
+    render(tmp_path / scad_file("coupon_teeth"), tmp_path / "near.stl")
+    render(whole_scad, tmp_path / "whole.stl")
     near, ring = trimesh.load(tmp_path / "near.stl"), trimesh.load(tmp_path / "whole.stl")
     assert near.is_watertight and len(near.faces) == len(ring.faces)
     assert np.allclose(np.sort(near.vertices, axis=0), np.sort(ring.vertices, axis=0), atol=1e-9)

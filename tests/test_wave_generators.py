@@ -30,6 +30,7 @@ from cli_util import run_cli
 from generator import config as C
 from generator.config import ConfigError, load_config
 from generator.emit.scad import KIT_PARTS, PARTS, PREVIEW
+from generator.layout import scad_file
 from generator.model import build_model
 from generator.wave_generators import (BUILTIN_TYPES, CAM, DISKS, ROLLERS, registry, unregister, wave_class,
                                        wave_types)
@@ -150,8 +151,8 @@ def test_a_new_type_is_one_file(toy, capsys, tmp_path):
     if OPENSCAD is not None:
         out = tmp_path / "out"
         assert run_cli(capsys, "scad", DEMO, "--out", str(out), "--set", "wave_generator.type=toy-harmonic")[0] == 0
-        text, _ = render(out / "wave_generator.scad", tmp_path / "toy.stl")
-        assert "toy-harmonic wave generator" in (out / "wave_generator.scad").read_text()
+        text, _ = render(out / scad_file("wave_generator"), tmp_path / "toy.stl")
+        assert "toy-harmonic wave generator" in (out / scad_file("wave_generator")).read_text()
 
 
 def test_a_removed_type_is_refused(toy):
@@ -238,14 +239,14 @@ def test_every_type_builds_from_the_demo_alone(capsys, tmp_path):
         assert code == 0, (kind, err)
         # every file evaluates without a warning (all asserts run); the distinct printable parts render
         for name in PARTS + KIT_PARTS + PREVIEW:
-            code, text, _ = run(folder / f"{name}.scad", tmp_path / f"{kind}-{name}.csg")
+            code, text, _ = run(folder / scad_file(name), tmp_path / f"{kind}-{name}.csg")
             assert code == 0 and not problems(text), (kind, name, problems(text) or text[-500:])
             if name in PREVIEW:
                 continue
             key = hashlib.sha256((tmp_path / f"{kind}-{name}.csg").read_bytes()).hexdigest()
             if key not in csg_seen:
                 csg_seen[key] = (kind, name)
-                jobs.append((kind, name, folder / f"{name}.scad", tmp_path / f"{kind}-{name}.stl"))
+                jobs.append((kind, name, folder / scad_file(name), tmp_path / f"{kind}-{name}.stl"))
     with ThreadPoolExecutor(max_workers=2) as pool:
         list(pool.map(lambda j: render(j[2], j[3]), jobs))
     for kind, name, _, stl in jobs:
