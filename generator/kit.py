@@ -24,13 +24,18 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from .bearings import BEARINGS, SCREWS, Bearing, bearing
 from .model import GearModel, Placement3D
 from .outline import GeometryError
 
-#: NEMA 17 face (NEMA ICS 16): M3 holes on a 31 mm square, a 22 mm pilot boss 2 mm high, a 5 mm shaft.
+#: NEMA 17 face (NEMA ICS 16): M3 holes on a 31 mm square, a 22 mm pilot boss 2 mm high, a 5 mm shaft
+#: 24 mm long from the face (the common stepper's; the pilot boss included).
 NEMA17 = {"hole_square": 31.0, "screw": "M3", "pilot": 22.0, "pilot_height": 2.0, "shaft": 5.0,
-          "body": 42.3, "thread_depth": 4.5}
+          "body": 42.3, "thread_depth": 4.5, "shaft_length": 24.0}
+#: Stock lengths of set screws (ISO 4029, cup point) [mm].
+SET_SCREW_LENGTHS = (3, 4, 5, 6, 8, 10, 12, 16, 20)
 #: M3 heat-set insert (CNC Kitchen "standard" size): printed hole diameter and length [mm].
 INSERT = {"M3": (4.0, 5.7), "M2.5": (3.6, 4.0), "M2": (3.2, 3.0), "M4": (5.6, 8.1), "M5": (6.4, 9.5)}
 #: Radial clearance of the centring fits (circular spline in the housing tube, skirt on the tube) [mm].
@@ -64,6 +69,94 @@ class ScrewSpec:
     grip: float              # clamped parts' thickness
     engage: tuple[float, float]   # least and most thread length beyond the grip that works
     use: str
+
+
+@dataclass(frozen=True)
+class ClampDims:
+    """The wave generator's set-screw clamp [mm] (scad/wave_generator.scad, ``clamp`` and ``clamp_boss``).
+
+    A square hole of side ``hole`` along +x through the input bore's D-flat at height ``screw_z``
+    (print frame of the block it is in: the roller carrier's boss from the plate's top face, or the
+    cam from its bottom face), and a slot for the nut across it, ``nut_flats`` wide and
+    ``nut_width`` thick, its inner face ``nut_offset`` from the axis, open at the block's top.
+    ``boss`` is [diameter, height] of the roller carrier's boss (None for a cam).
+    """
+
+    screw: str
+    hole: float
+    nut_flats: float
+    nut_width: float
+    nut_offset: float
+    screw_z: float
+    boss: tuple[float, float] | None
+    length: int                    # the set screw's stock length
+    reach: float                   # bore's reach along +x (the D-flat): where the screw's point bears
+    outside: float                 # the block's outline along +x (the boss's radius, the cam's rim)
+
+    @property
+    def scad(self) -> list[float]:
+        return [self.hole, self.nut_flats, self.nut_width, self.nut_offset, self.screw_z]
+
+
+def clamp_dims(gs, wp) -> ClampDims | None:
+    """The set-screw clamp of a wave generator on a motor shaft, or None (a hex socket, a dual-disk).
+
+    Hole d + printing.hole_clearance (3.4 mm for M3), slot s + c / 2 by m + c / 2 (the nut traps'
+    allowance), three nozzle widths of wall between bore, slot and outside. The roller carrier
+    gets a boss of 2 (slot + wall) height among its pegs; a cam takes the clamp in its own width
+    (screw axis at mid-width). The set screw is the shortest stock length that passes the whole
+    nut by 0.5 mm from the flat, and it must end inside the block. A dual-disk's hub is longer
+    than the shaft reaches past the motor plate and its journals are under the bearings, so it
+    keeps its spacer (generator.kit docs, docs/printing.md); a hex socket (hand crank) too.
+    Raises GeometryError (naming the field) where the clamp does not fit.
+    """
+    if wp.input.kind == "hex" or wp.kind == "disks":
+        return None
+    p = gs.printing
+    from .bearings import SCREWS as _S
+    sc = _S[p["screw"]]
+    c = p["hole_clearance"]
+    wall = round(3 * p["nozzle"], 4)
+    hole = round(sc.diameter + c, 4)
+    nf = round(sc.nut_flats + 0.5 * c, 4)
+    nw = round(sc.nut_height + 0.5 * c, 4)
+    reach = wp.input.flat if wp.input.flat else 0.5 * wp.input.diameter
+    s0 = round(reach + wall, 4)
+    s1 = s0 + nw
+    if not 0.5 * hole < 0.5 * wp.input.diameter:
+        raise GeometryError(f"printing.screw: the {sc.name} set screw's {hole:g} mm hole is wider than the "
+                            f"{wp.input.diameter:g} mm input bore; allowed: a smaller printing.screw, or a larger "
+                            f"wave_generator.shaft_size")
+    need = math.hypot(s1 + wall, 0.5 * nf)
+    if wp.kind == "rollers":
+        boss_d = math.ceil(2 * need / 0.5 - 1e-9) * 0.5
+        boss = (boss_d, round(2 * (0.5 * nf + wall), 4))
+        zc = round(0.5 * nf + wall, 4)
+        outside = 0.5 * boss_d
+        inner = min(math.hypot(*c_) for c_ in wp.centers)
+        sd = wp.axle + (2 * wp.radius - wp.axle) / 4          # the shoulder rings (hd_wave_generator_rollers)
+        if not inner - 0.5 * sd > 0.5 * boss_d:
+            raise GeometryError(f"wave_generator.shaft_size: the clamp's {boss_d:g} mm boss round the input reaches "
+                                f"the rollers' shoulder rings ({2 * (inner - 0.5 * sd):.2f} mm free); allowed: a "
+                                f"smaller shaft_size or printing.screw, or larger rollers")
+    else:
+        boss = None
+        W = wp.width
+        zc = round(0.5 * W, 4)
+        rim = float(np.min(np.hypot(*wp.profile.T)))
+        outside = float(np.hypot(*wp.profile[0]))   # the profile has the race gap in it already
+        if not (zc - 0.5 * nf > 0 and zc + 0.5 * hole < W):
+            raise GeometryError(f"flexspline.width: the cam's set screw ({hole:g} mm hole) and its nut's slot "
+                                f"({nf:g} mm) need a cam wider than {nf:g} mm; allowed: flexspline.width > {nf:g}")
+        if not need < rim:
+            raise GeometryError("wave_generator.shaft_size: the cam's clamp does not fit inside the cam")
+    lo = s1 - reach + 0.5
+    length = next((L for L in SET_SCREW_LENGTHS if L >= lo - 1e-9), None)
+    if length is None or reach + length > outside + 1e-9:
+        raise GeometryError(f"printing.screw: no stock {sc.name} set screw fits the clamp: it must pass the nut "
+                            f"({lo:.1f} mm from the flat) and end inside the part ({outside - reach:.1f} mm); "
+                            f"allowed: another printing.screw")
+    return ClampDims(sc.name, hole, nf, nw, s0, zc, boss, length, round(reach, 4), round(outside, 4))
 
 
 @dataclass(frozen=True)
@@ -112,6 +205,10 @@ class HousingKit:
     screws: tuple[ScrewSpec, ...] = ()
     placements: dict = field(default_factory=dict)
     seat_wall: float = SEAT_WALL      # the housing's wall round the output bearing's seat
+    clamp: ClampDims | None = None    # the wave generator's set-screw clamp on the motor shaft
+    screw_axis_z: float = 0.0         # the clamp's set screw axis, assembly frame
+    shaft_tip_z: float = 0.0          # the motor shaft's end (NEMA17 shaft_length below the motor's face)
+    shaft_flat: float = 0.0           # how far the shaft's D-flat must run from its end (the D-bore it enters)
 
     @property
     def output_axis_height(self) -> float:
@@ -219,6 +316,14 @@ def housing_kit(model: GearModel) -> HousingKit:
         spacer_out = round(spacer_in + 2 * wall, 2)
 
     screws = kit_screws(model, screw, cup, b, plate, plate_z, z_cs_top, W, n_cs, insert, z_load_top, z_load)
+    # the set-screw clamp: where its axis and the motor shaft's end are in the assembly
+    clamp = None if hex_input else clamp_dims(gs, wp)
+    tip_z = round(plate_z + plate - NEMA17["shaft_length"], 4) if not hex_input else 0.0
+    axis_z, flat_len = 0.0, 0.0
+    if clamp is not None:
+        axis_z = round(wg.z - (wp.plate + clamp.screw_z) if wg.flip else wg.z + clamp.screw_z, 4)
+        bore_top = wg.z if wg.flip else wg.z + wp.height     # the D-bore's end towards the motor
+        flat_len = round(bore_top - tip_z, 2)
     k = HousingKit(
         bearing=b, seat=seat, journal=journal, lip=lip, cs_outside=round(2 * R, 4), bolt_circle=round(bolt_circle, 4),
         bolt_count=n_cs, insert=insert, tube_bore=tube_bore, outside=outside, ledge_bore=ledge_bore,
@@ -227,7 +332,8 @@ def housing_kit(model: GearModel) -> HousingKit:
         pilot=pilot, motor_holes=motor_holes, input_bearing=ib,
         hub_bolts=cup.bolts, nut_flats=nut_flats, load_disc=load_disc, load_thickness=LOAD_DISC, z_load=z_load,
         load_bolts=(4, insert_load[0], load_circle), ledge_tapped=tapped, load_screw=screw.name, centre_bore=centre_bore,
-        spacer_outside=spacer_out, spacer_inside=spacer_in, spacer_height=SPACER, screws=screws)
+        spacer_outside=spacer_out, spacer_inside=spacer_in, spacer_height=SPACER, screws=screws,
+        clamp=clamp, screw_axis_z=axis_z, shaft_tip_z=tip_z, shaft_flat=flat_len)
     places = {
         "housing": Placement3D(False, z_web),
         # printed plate down (the motor's face on the bed), turned over onto the housing
@@ -320,6 +426,11 @@ def check_fits(k: HousingKit, model: GearModel) -> None:
     if not 0.5 * k.centre_bore < 0.5 * k.hub_bolts[2] - k.nut_flats / math.sqrt(3):
         raise GeometryError(f"wave_generator.shaft_size: the output hub's {k.centre_bore:g} mm centre bore reaches the "
                             f"{screw} nut pockets on the {k.hub_bolts[2]:g} mm circle; allowed: a smaller input")
+    if k.clamp is not None and not k.screw_axis_z - 0.5 * k.clamp.hole >= k.shaft_tip_z + 0.5:
+        raise GeometryError(f"wave_generator.type: the NEMA 17's {NEMA17['shaft_length']:g} mm shaft ends at "
+                            f"z = {k.shaft_tip_z:g} mm, short of the wave generator's set screw (its hole from "
+                            f"{k.screw_axis_z - 0.5 * k.clamp.hole:g} mm); allowed: a narrower flexspline.width, or "
+                            f"another wave generator type")
     if k.spacer_outside > model.cup.hub_diameter + 1e-9:
         raise GeometryError("internal: the bearing spacer reaches beyond the cup's hub")
 

@@ -372,7 +372,9 @@ def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts,
         wg, bottom = Placement3D(False, L), L
     elif wp.kind == "rollers":
         top = mid + wp.plate + wp.shoulder + 0.5 * wp.width   # the plate's top face, turned over
-        wg, bottom = Placement3D(True, top), top - wp.plate
+        from .kit import clamp_dims                           # the set-screw clamp's boss hangs below the plate
+        cl = clamp_dims(gs, wp)
+        wg, bottom = Placement3D(True, top), top - wp.plate - (cl.boss[1] if cl else 0.0)
     else:
         z0 = mid - 0.5 * wp.height
         wg, bottom = Placement3D(False, z0), z0

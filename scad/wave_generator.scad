@@ -85,7 +85,7 @@ include <_hd_common.scad>
 // Example(3D): A cosine cam with a 6 mm hexagon socket for a hand crank.
 //   cam = [for (i = [0:179]) let(a = 2 * i) (20 + 0.6 * cos(2 * a)) * [cos(a), sin(a)]];
 //   hd_wave_generator_cam(cam, width = 8, bore = 0, hex = 6);
-module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, gap=0) {
+module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, gap=0, clamp=undef) {
     who = "hd_wave_generator_cam()";
     // checks as assignments: OpenSCAD evaluates a module's assignments before its statements
     ok = assert(_hd_is_path(profile), str(who, ": profile must be a closed list of at least 3 [x, y] points (mm)"))
@@ -95,11 +95,19 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
     wall = hd_wave_generator_cam_wall(profile, bore, bore_flat, hex) - gap;
     ok2 = assert(wall > 0, str(who, ": the ", is_undef(hex) ? "bore" : "hex socket", " must lie inside the profile; ",
                                "the thinnest wall around it is ", wall, " mm")) true;
-    linear_extrude(height = width, convexity = 4)
-        difference() {
-            if (gap > 0) offset(delta = -gap) polygon(profile); else polygon(profile);
-            hd_wave_generator_bore2d(bore, bore_flat, hex);
-        }
+    if (is_undef(clamp))
+        linear_extrude(height = width, convexity = 4)
+            difference() {
+                if (gap > 0) offset(delta = -gap) polygon(profile); else polygon(profile);
+                hd_wave_generator_bore2d(bore, bore_flat, hex);
+            }
+    else {   // the clamp runs through the cam itself: one polyhedron of its slabs
+        O = _hd_wg_offset(profile, gap);
+        B = _hd_bore_loop(bore, bore_flat, hex);
+        ok3 = _hd_wg_check_clamp(clamp, O, B, 0, width, who);
+        blk = _hd_wg_clamp_block(O, B, 0, width, clamp[4], clamp[0] / 2, clamp[1] / 2, clamp[3], clamp[3] + clamp[2]);
+        _hd_polyhedron(blk[0], blk[1]);
+    }
 }
 
 
@@ -157,7 +165,7 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
 //   hd_wave_generator_rollers(cs, 10, 4, 3, 3, 20, 5, axle = "hole", $fn = 32);
 module hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_diameter, plate_width, hub_diameter,
                               bore, bore_flat=undef, axle="peg", shoulder=0.5, shoulder_diameter=undef,
-                              boss_diameter=undef, hex=undef) {
+                              boss_diameter=undef, hex=undef, clamp=undef, clamp_boss=undef) {
     who = "hd_wave_generator_rollers()";
     ad = is_undef(axle_diameter) && is_num(roller_diameter) ? roller_diameter / 3 : axle_diameter;
     hole_r = _hd_wg_hole_r(bore, hex);   // radius of the circle around the input hole
@@ -194,9 +202,18 @@ module hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_di
                  str(who, ": every roller must clear the bore: |center| - roller_diameter / 2 must be > bore / 2 (",
                      hole_r, " mm), got ", inner - roller_diameter / 2))
           true;
+    ok3 = is_undef(clamp) ? true
+          : assert(axle == "peg", str(who, ": a clamp needs axle = \"peg\" (the boss stands among the pegs)"))
+            assert(is_list(clamp_boss) && len(clamp_boss) == 2 && _hd_pos(clamp_boss[0]) && _hd_pos(clamp_boss[1]),
+                   str(who, ": clamp_boss must be [diameter, height] (mm, > 0) with a clamp, got ", clamp_boss))
+            assert(inner - sd / 2 > clamp_boss[0] / 2,
+                   str(who, ": the clamp's boss (", clamp_boss[0], " mm) must clear the rollers' shoulder rings: ",
+                       "at most ", 2 * (inner - sd / 2), " mm"))
+            _hd_wg_check_clamp(clamp, _hd_circle_pts(clamp_boss[0] / 2, _hd_frag(clamp_boss[0] / 2)),
+                               _hd_bore_loop(bore, bore_flat, hex), 0, clamp_boss[1], who);
     span = hd_wave_generator_roller_span(plate_width, roller_width, shoulder);
     if (axle == "peg")
-        _hd_wg_peg_carrier(centers, ad, plate_width, hd, bd, sd, span, roller_width, bore, bore_flat, hex);
+        _hd_wg_peg_carrier(centers, ad, plate_width, hd, bd, sd, span, roller_width, bore, bore_flat, hex, clamp, clamp_boss);
     else   // the plate with axle holes: one extrusion of a 2D difference
         linear_extrude(height = plate_width, convexity = 4)
             difference() {
@@ -448,7 +465,7 @@ module hd_wave_generator_spacer(outside, inside, length, chamfer=0) {
 // lead-in chamfer.  The same mesh as the plate's linear_extrude() unioned with one
 // rotate_extrude() per peg: the same circle points (rotate_extrude()'s start at 180 deg), the
 // same faces.
-module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat, hex) {
+module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat, hex, clamp=undef, clamp_boss=undef) {
     n = len(centers);
     ch = min(0.4, ad / 8, rw / 4);                     // lead-in chamfer
     hull_pts = _hd_hull(concat(_hd_circle_pts(hd / 2, _hd_frag(hd / 2)),
@@ -462,7 +479,12 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
     ab = g0[1] + g0[0] / 2;
     rays = _hd_with_rays(hull_pts, concat([ab], ca));
     O = rays[0];
-    B = _hd_bore_loop(bore, bore_flat, hex);
+    B0 = _hd_bore_loop(bore, bore_flat, hex);
+    clamped = !is_undef(clamp);
+    // the clamp's boss stands on the plate round the bore, among the pegs: [diameter, height]
+    OB = clamped ? _hd_circle_pts(clamp_boss[0] / 2, _hd_frag(clamp_boss[0] / 2)) : [];
+    L = clamped ? _hd_wg_clamp_loops(OB, B0, clamp[0] / 2, clamp[1] / 2, clamp[3], clamp[3] + clamp[2]) : [];
+    B = clamped ? L[1] : B0;
     np = _hd_frag(sd / 2);                             // rotate_extrude() takes the widest radius
     sh = span[0] > pw;                                 // a shoulder ring stands on the plate
     peg_rings = [for (c = centers) each concat(
@@ -470,7 +492,12 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
         [[_hd_circle_pts(ad / 2, np, c, 180), sh ? span[0] : pw], [_hd_circle_pts(ad / 2, np, c, 180), span[1] - ch],
          [_hd_circle_pts(ad / 2 - ch, np, c, 180), span[1]]])];
     k = sh ? 5 : 3;                                    // rings per peg
-    rings = concat([[O, 0], [O, pw], [B, 0], [B, pw]], peg_rings);
+    rings0 = concat([[O, 0], [O, pw], [B, 0], [B, pw]], peg_rings);
+    off0 = _hd_offsets([for (r = rings0) r[0]]);
+    nv = off0[len(rings0) - 1] + len(rings0[len(rings0) - 1][0]);
+    blk = clamped ? _hd_wg_clamp_block(OB, B0, pw, pw + clamp_boss[1], pw + clamp[4], clamp[0] / 2, clamp[1] / 2,
+                                       clamp[3], clamp[3] + clamp[2], base=nv, bottom=false) : [[], []];
+    rings = concat(rings0, blk[0]);
     off = _hd_offsets([for (r = rings) r[0]]);
     nO = len(O); nB = len(B);
     idx = function(r) [for (i = [0:len(rings[r][0]) - 1]) off[r] + i];
@@ -479,7 +506,9 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
     feet = [for (i = [0:n - 1]) let(r = 4 + k * i, u = centers[i] / norm(centers[i]))
                 [idx(r), _hd_extreme(rings[r][0], u), rays[1][1 + i]]];
     bottom = _hd_keyhole(idx(0), [[idx(2), vb, rays[1][0]]]);
-    top = _hd_keyhole(idx(1), concat([[idx(3), vb, rays[1][0]]], feet));
+    nr0 = len(rings0);   // the boss's foot (ring nr0, its outline at pw) replaces the bore on the plate's top
+    top = _hd_keyhole(idx(1), concat([clamped ? [idx(nr0), _hd_extreme(rings[nr0][0], ub), rays[1][0]]
+                                              : [idx(3), vb, rays[1][0]]], feet));
     pegs = [for (i = [0:n - 1]) let(r = 4 + k * i) each concat(
         sh ? concat(_hd_wall(off[r], off[r + 1], np),
                     [let(u = centers[i] / norm(centers[i]), v = _hd_extreme(rings[r + 2][0], u))
@@ -487,7 +516,8 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
         _hd_wall(off[r + k - 3], off[r + k - 2], np), _hd_wall(off[r + k - 2], off[r + k - 1], np),
         [idx(r + k - 1)])];
     _hd_polyhedron(rings, concat([[for (i = [len(bottom) - 1:-1:0]) bottom[i]], top],
-                                 _hd_wall(off[0], off[1], nO), _hd_wall(off[2], off[3], nB, hole=true), pegs));
+                                 _hd_wall(off[0], off[1], nO), _hd_wall(off[2], off[clamped ? nr0 + 1 : 3], nB, hole=true),
+                                 pegs, blk[1]));
 }
 
 // Is q inside (or on) the regular n-gon of circumradius r about c drawn as circle(r) (vertex 0
@@ -518,3 +548,111 @@ function _hd_wg_check_bore(bore, bore_flat, hex, who) =
              str(who, ": give either bore or hex, not both (got bore = ", bore, ", hex = ", hex, ")"))
       assert(is_undef(bore_flat), str(who, ": bore_flat applies to a bore, not to a hex socket"))
       true;
+
+
+// ---------------------------------------------------------------------------------------------
+// The set-screw clamp: a block of the part (z from z0 to z1, outline O, input hole B) with a
+// square set-screw hole along +x at height zc (side 2a, through the bore's D-flat to the
+// outline) and a slot for the screw's nut across it (x from s0 to s1, |y| <= n), open at the
+// block's top face z1 so that the nut drops in.  Built from four slabs whose loops share their
+// vertices exactly (one polyhedron, no CGAL boolean):
+//   [z0, zc - n]: O minus B;   [zc - n, zc - a]: O minus B minus the slot;
+//   [zc - a, zc + a]: one loop: O, in along the hole to the slot, round it, on to B, round B
+//   and back out (the region is C-shaped);   [zc + a, z1]: O minus B minus the slot.
+// The square hole's flat roof is a 2a bridge (3.4 mm for M3), which prints without supports.
+
+// Where the horizontal line y = yl crosses loop l on the +x side: [edge index, t, point] of the
+// crossing farthest along +x.
+function _hd_wg_line_hit(l, yl) =
+    let(n = len(l),
+        hits = [for (i = [0:n - 1]) let(p = l[i], q = l[(i + 1) % n])
+                    if ((p[1] - yl) * (q[1] - yl) <= 0 && p[1] != q[1])
+                        let(t = (yl - p[1]) / (q[1] - p[1]), x = p[0] + t * (q[0] - p[0]))
+                        if (x > 0 && t < 1) [i, t, [x, yl]]],
+        xm = max([for (h = hits) h[2][0]]))
+    [for (h = hits) if (h[2][0] == xm) h][0];
+
+// Index in l of the point closest to p.
+function _hd_wg_index_of(l, p) = let(d = [for (q = l) norm(q - p)], m = min(d)) [for (k = [0:len(d) - 1]) if (d[k] == m) k][0];
+
+// The clamp's loops: [O2, B2, R, iOp, iOm, iBp, iBm]: O and B with the points where the hole's
+// sides y = +-a cross them inserted (their indices iOp / iOm, iBp / iBm), and the slot R
+// (counter-clockwise, 8 points: its corners and where the hole's sides meet its faces).
+function _hd_wg_clamp_loops(O, B, a, n, s0, s1) =
+    let(hO = [_hd_wg_line_hit(O, a), _hd_wg_line_hit(O, -a)],
+        hB = [_hd_wg_line_hit(B, a), _hd_wg_line_hit(B, -a)],
+        O2 = _hd_dedup(_hd_insert(O, hO)), B2 = _hd_dedup(_hd_insert(B, hB)),
+        R = [[s0, -n], [s1, -n], [s1, -a], [s1, a], [s1, n], [s0, n], [s0, a], [s0, -a]])
+    [O2, B2, R, _hd_wg_index_of(O2, hO[0][2]), _hd_wg_index_of(O2, hO[1][2]),
+     _hd_wg_index_of(B2, hB[0][2]), _hd_wg_index_of(B2, hB[1][2])];
+
+// Indices from i to j stepping by s (+1 or -1) round a loop of n points, both ends included.
+function _hd_wg_run(i, j, s, n) = let(c = (s > 0 ? j - i : i - j) + n) [for (k = [0:c % n]) (i + s * k + n * 2) % n];
+
+// Wall triangles between two index lists of the same loop (counter-clockwise: facing out).
+function _hd_wg_wall_idx(lo, hi) =
+    let(n = len(lo)) [for (i = [0:n - 1]) let(j = (i + 1) % n) each [[lo[i], lo[j], hi[j]], [lo[i], hi[j], hi[i]]]];
+
+// The clamp block as [rings, faces] (faces counter-clockwise seen from outside, indices from
+// `base`): rings O2, B2 at z0; O2, B2, R at zc - n, zc - a, zc + a and z1.  The top face (z1) is
+// O2 minus B2 and the slot; with bottom = true also the bottom face (z0, O2 minus B2), else the
+// caller closes z0 (O2 at z0 is then the outline of the block's foot, B2 at z0 the bore's ring).
+// ab: polar angle [deg] of the keyhole bridges from B2 to O2 (clear of the hole on +x).
+function _hd_wg_clamp_block(O, B, z0, z1, zc, a, n, s0, s1, base=0, bottom=true, ab=180) =
+    let(L = _hd_wg_clamp_loops(O, B, a, n, s0, s1), O2 = L[0], B2 = L[1], R = L[2],
+        iOp = L[3], iOm = L[4], iBp = L[5], iBm = L[6],
+        nO = len(O2), nB = len(B2), lv = [z0, zc - n, zc - a, zc + a, z1],
+        rings = concat([[O2, z0], [B2, z0]], [for (k = [1:4]) each [[O2, lv[k]], [B2, lv[k]], [R, lv[k]]]]),
+        off = [for (o = _hd_offsets([for (r = rings) r[0]])) base + o],
+        // ring numbers: O2 at level k: 0 (k = 0) or 3k - 1; B2: 1 or 3k; R: 3k + 1 (k >= 1)
+        oR = function(k) k == 0 ? 0 : 3 * k - 1, bR = function(k) k == 0 ? 1 : 3 * k, rR = function(k) 3 * k + 1,
+        ix = function(r) [for (i = [0:len(rings[r][0]) - 1]) off[r] + i],
+        at = function(r, list) [for (i = list) off[r] + i],
+        // the C-shaped loop of the hole's slab at level k
+        cl = function(k) concat(at(oR(k), _hd_wg_run(iOp, iOm, 1, nO)), at(rR(k), [2, 1, 0, 7]),
+                                at(bR(k), _hd_wg_run(iBm, iBp, -1, nB)), at(rR(k), [6, 5, 4, 3])),
+        // the hole's floor and roof between B and the slot, and between the slot and O
+        inner = function(k) concat(at(rR(k), [7, 6]), at(bR(k), _hd_wg_run(iBp, iBm, -1, nB))),
+        outer = function(k) concat(at(rR(k), [2]), at(oR(k), _hd_wg_run(iOm, iOp, 1, nO)), at(rR(k), [3])),
+        u = [cos(ab), sin(ab)], vb = _hd_extreme(B2, u), vo = _hd_extreme(O2, u),
+        vr = 3,   // the slot's bridge leaves from its corner [s1, a] to O2's point where y = a
+        top = _hd_keyhole(ix(oR(4)), [[ix(bR(4)), vb, vo], [ix(rR(4)), vr, iOp]]),
+        bot = _hd_keyhole(ix(oR(0)), [[ix(bR(0)), vb, vo]]),
+        rev = function(f) [for (i = [len(f) - 1:-1:0]) f[i]],
+        faces = concat(
+            [top], bottom ? [rev(bot)] : [],
+            [ix(rR(1))],                                           // the slot's floor, facing up
+            [inner(2), outer(2)], [rev(inner(3)), rev(outer(3))],  // the hole's floor and roof
+            [for (k = [0, 1, 3]) each _hd_wall(off[oR(k)], off[oR(k + 1)], nO)],
+            [for (k = [0, 1, 3]) each _hd_wall(off[bR(k)], off[bR(k + 1)], nB, hole=true)],
+            [for (k = [1, 3]) each _hd_wall(off[rR(k)], off[rR(k + 1)], 8, hole=true)],
+            _hd_wg_wall_idx(cl(2), cl(3))))
+    [rings, faces];
+
+// Checks the clamp arguments against the block they go into; returns true.  clamp = [hole, nut
+// across flats, nut slot width, slot's inner face from the axis, screw axis height]; O the block's
+// outline, B the input hole, [z0, z1] its span.
+function _hd_wg_check_clamp(clamp, O, B, z0, z1, who) =
+    let(ok = is_list(clamp) && len(clamp) == 5 && len([for (c = clamp) if (!_hd_pos(c)) 1]) == 0)
+    assert(ok, str(who, ": clamp must be undef or [hole, nut_flats, nut_width, nut_offset, screw_z], all numbers > 0 (mm), got ", clamp))
+    let(a = clamp[0] / 2, n = clamp[1] / 2, s0 = clamp[3], s1 = clamp[3] + clamp[2], zc = clamp[4],
+        bx = max([for (p = B) p[0]]), by = max([for (p = B) abs(p[1])]))
+    assert(a < n, str(who, ": the set screw's hole (", 2 * a, " mm) must be narrower than the nut's slot (", 2 * n, " mm)"))
+    assert(a < by, str(who, ": the set screw's hole (", 2 * a, " mm) must be narrower than the bore (", 2 * by, " mm)"))
+    assert(s0 > bx, str(who, ": nut_offset (", s0, " mm) must be more than the bore's reach along +x (", bx, " mm)"))
+    assert(_hd_inside_star(O, [s1, n]) && _hd_inside_star(O, [s1, -n]),
+           str(who, ": the nut's slot (to ", s1, " mm from the axis, ", 2 * n, " mm wide) must lie inside the part"))
+    assert(zc - n > z0 && zc + a < z1,
+           str(who, ": screw_z must leave the nut's slot inside the part: between ", z0 + n, " and ", z1 - a, " mm, got ", zc))
+    true;
+
+// Is p strictly inside the star-shaped loop l (about the origin)?
+function _hd_inside_star(l, p) = norm(p) < _hd_radius_at(l, _hd_ang(p)) - 1e-9;
+
+// The miter offset of a counter-clockwise loop by d inwards: OpenSCAD's offset(delta = -d).
+function _hd_wg_offset(l, d) =
+    d == 0 ? l
+    : let(n = len(l))
+      [for (i = [0:n - 1]) let(p = l[i], e1 = p - l[(i + n - 1) % n], e2 = l[(i + 1) % n] - p,
+                               n1 = [-e1[1], e1[0]] / norm(e1), n2 = [-e2[1], e2[0]] / norm(e2))
+          p + d * (n1 + n2) / (1 + n1 * n2)];
