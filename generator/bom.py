@@ -75,6 +75,24 @@ def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
                         f"{s.length - s.grip:g} mm beyond (needs {s.engage[0]:.1f} to {s.engage[1]:.1f})", s.use))
     kit.append(_row("buy", f"hex nut {model.screw.name}", hk.hub_bolts[0], "ISO 4032 / DIN 934",
                     "in the output hub's hexagonal pockets"))
+    cl = hk.clamp
+    if cl is not None:
+        # the clamp's set screw, its length checked in generator.kit.clamp_dims: from the D-flat it
+        # passes the whole nut by 0.5 mm or more and ends inside the part
+        end = cl.reach + cl.length
+        where = "the boss" if cl.boss else "the cam"
+        kit.append(_row("buy", f"set screw {cl.screw} x {cl.length}", 1,
+                        f"ISO 4029 (cup point); from the D-flat it passes the nut by "
+                        f"{end - cl.nut_offset - cl.nut_width:.2f} mm and ends {cl.outside - end:.2f} mm inside {where}",
+                        "fixes the wave generator on the motor shaft, on its D-flat (the clamp)"))
+        kit.append(_row("buy", f"hex nut {cl.screw}", 1, "ISO 4032 / DIN 934",
+                        f"in the wave generator's clamp: the slot open at {where}'s "
+                        f"{'free end' if cl.boss else 'top face'}"))
+        from .kit import NEMA17
+        for r in buys:
+            if r["item"].startswith("stepper motor"):
+                r["spec"] += (f", shaft {NEMA17['shaft_length']:g} mm from the face with its flat at least "
+                              f"{hk.shaft_flat:g} mm from the end")
     from .kit import INSERT
     ins = INSERT[hk.load_screw]
     n_ledge = 0 if hk.ledge_tapped else hk.bolt_count
@@ -100,8 +118,9 @@ def _bom_rows(model: GearModel) -> list[dict]:
               "disks": "the eccentric hub; print upright"}[wp.kind]),
         _row("print", "output flange", 1, f"output_flange.stl, {RIGID}", "bolted under the flexspline's hub; "
              "print nut traps down"),
-        _row("print", "spacer", 1, f"spacer.stl, {RIGID}", "holds the wave generator in the tooth ring's plane; "
-             "print upright"),
+        _row("print", "spacer", 1, f"spacer.stl, {RIGID}",
+             "holds the wave generator in the tooth ring's plane (the hand crank's and the dual-disk's only axial "
+             "stop; a greased end stop under a clamped wave generator); print upright"),
     ]
     if wp.bearing is not None:
         n = len(wp.centers)

@@ -78,7 +78,8 @@ class ClampDims:
     A square hole of side ``hole`` along +x through the input bore's D-flat at height ``screw_z``
     (print frame of the block it is in: the roller carrier's boss from the plate's top face, or the
     cam from its bottom face), and a slot for the nut across it, ``nut_flats`` wide and
-    ``nut_width`` thick, its inner face ``nut_offset`` from the axis, open at the block's top.
+    ``nut_width`` thick, its inner face ``nut_offset`` from the axis, open at the block's top; its
+    floor nut_flats / sqrt(3) below the screw's axis (the nut's lower corner).
     ``boss`` is [diameter, height] of the roller carrier's boss (None for a cam).
     """
 
@@ -103,7 +104,7 @@ def clamp_dims(gs, wp) -> ClampDims | None:
 
     Hole d + printing.hole_clearance (3.4 mm for M3), slot s + c / 2 by m + c / 2 (the nut traps'
     allowance), three nozzle widths of wall between bore, slot and outside. The roller carrier
-    gets a boss of 2 (slot + wall) height among its pegs; a cam takes the clamp in its own width
+    gets a boss among its pegs, its screw axis a wall above the nut's lower corner, twice that high; a cam takes the clamp in its own width
     (screw axis at mid-width). The set screw is the shortest stock length that passes the whole
     nut by 0.5 mm from the flat, and it must end inside the block. A dual-disk's hub is longer
     than the shaft reaches past the motor plate and its journals are under the bearings, so it
@@ -128,10 +129,11 @@ def clamp_dims(gs, wp) -> ClampDims | None:
                             f"{wp.input.diameter:g} mm input bore; allowed: a smaller printing.screw, or a larger "
                             f"wave_generator.shaft_size")
     need = math.hypot(s1 + wall, 0.5 * nf)
+    corner = nf / math.sqrt(3)          # the nut stands on a corner in its slot, centred on the screw
     if wp.kind == "rollers":
         boss_d = math.ceil(2 * need / 0.5 - 1e-9) * 0.5
-        boss = (boss_d, round(2 * (0.5 * nf + wall), 4))
-        zc = round(0.5 * nf + wall, 4)
+        zc = round(corner + wall, 2)
+        boss = (boss_d, round(2 * zc, 4))
         outside = 0.5 * boss_d
         inner = min(math.hypot(*c_) for c_ in wp.centers)
         sd = wp.axle + (2 * wp.radius - wp.axle) / 4          # the shoulder rings (hd_wave_generator_rollers)
@@ -145,9 +147,10 @@ def clamp_dims(gs, wp) -> ClampDims | None:
         zc = round(0.5 * W, 4)
         rim = float(np.min(np.hypot(*wp.profile.T)))
         outside = float(np.hypot(*wp.profile[0]))   # the profile has the race gap in it already
-        if not (zc - 0.5 * nf > 0 and zc + 0.5 * hole < W):
-            raise GeometryError(f"flexspline.width: the cam's set screw ({hole:g} mm hole) and its nut's slot "
-                                f"({nf:g} mm) need a cam wider than {nf:g} mm; allowed: flexspline.width > {nf:g}")
+        if not (zc - corner > 0 and zc + 0.5 * hole < W):
+            raise GeometryError(f"flexspline.width: the cam's set screw and its nut's slot ({nf:g} mm across flats, "
+                                f"standing on a corner at mid-width) need a cam wider than {2 * corner:.2f} mm; "
+                                f"allowed: flexspline.width > {2 * corner:.2f}")
         if not need < rim:
             raise GeometryError("wave_generator.shaft_size: the cam's clamp does not fit inside the cam")
     lo = s1 - reach + 0.5

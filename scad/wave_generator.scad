@@ -556,7 +556,8 @@ function _hd_wg_check_bore(bore, bore_flat, hex, who) =
 // outline) and a slot for the screw's nut across it (x from s0 to s1, |y| <= n), open at the
 // block's top face z1 so that the nut drops in.  Built from four slabs whose loops share their
 // vertices exactly (one polyhedron, no CGAL boolean):
-//   [z0, zc - n]: O minus B;   [zc - n, zc - a]: O minus B minus the slot;
+//   [z0, zc - c]: O minus B;   [zc - c, zc - a]: O minus B minus the slot (c = 2 n / sqrt(3): the
+//   nut stands on a corner, its flats against the slot's sides, centred on the screw);
 //   [zc - a, zc + a]: one loop: O, in along the hole to the slot, round it, on to B, round B
 //   and back out (the region is C-shaped);   [zc + a, z1]: O minus B minus the slot.
 // The square hole's flat roof is a 2a bridge (3.4 mm for M3), which prints without supports.
@@ -601,7 +602,7 @@ function _hd_wg_wall_idx(lo, hi) =
 function _hd_wg_clamp_block(O, B, z0, z1, zc, a, n, s0, s1, base=0, bottom=true, ab=180) =
     let(L = _hd_wg_clamp_loops(O, B, a, n, s0, s1), O2 = L[0], B2 = L[1], R = L[2],
         iOp = L[3], iOm = L[4], iBp = L[5], iBm = L[6],
-        nO = len(O2), nB = len(B2), lv = [z0, zc - n, zc - a, zc + a, z1],
+        nO = len(O2), nB = len(B2), lv = [z0, zc - 2 * n / sqrt(3), zc - a, zc + a, z1],   // the nut's lower corner on the slot's floor
         rings = concat([[O2, z0], [B2, z0]], [for (k = [1:4]) each [[O2, lv[k]], [B2, lv[k]], [R, lv[k]]]]),
         off = [for (o = _hd_offsets([for (r = rings) r[0]])) base + o],
         // ring numbers: O2 at level k: 0 (k = 0) or 3k - 1; B2: 1 or 3k; R: 3k + 1 (k >= 1)
@@ -642,8 +643,9 @@ function _hd_wg_check_clamp(clamp, O, B, z0, z1, who) =
     assert(s0 > bx, str(who, ": nut_offset (", s0, " mm) must be more than the bore's reach along +x (", bx, " mm)"))
     assert(_hd_inside_star(O, [s1, n]) && _hd_inside_star(O, [s1, -n]),
            str(who, ": the nut's slot (to ", s1, " mm from the axis, ", 2 * n, " mm wide) must lie inside the part"))
-    assert(zc - n > z0 && zc + a < z1,
-           str(who, ": screw_z must leave the nut's slot inside the part: between ", z0 + n, " and ", z1 - a, " mm, got ", zc))
+    assert(zc - 2 * n / sqrt(3) > z0 && zc + a < z1,
+           str(who, ": screw_z must leave the nut's slot inside the part: between ", z0 + 2 * n / sqrt(3), " and ", z1 - a,
+               " mm, got ", zc))
     true;
 
 // Is p strictly inside the star-shaped loop l (about the origin)?

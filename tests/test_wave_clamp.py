@@ -1,0 +1,108 @@
+"""The wave generator's set-screw clamp, checked on the rendered STL (OpenSCAD 2021.01 + manifold3d).
+
+For the four-roller (a boss among the pegs) and the cosine cam (the clamp in the cam's own width)
+of examples/demo.toml: the part is one closed manifold of genus 3 (the bore, the screw's hole and
+the nut's slot), its volume is the unclamped part's (rendered with ``-D clamp=false``) plus the boss
+minus the voids computed with shapely from the same polygons, and an M3 set screw (a cylinder
+along the hole's axis) and the nut (a hexagonal prism standing on a corner in its slot) fit in the
+voids without touching the part.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from generator.config import load_config
+from generator.emit.scad import emit
+from generator.model import build_model
+
+from mesh_util import _m3, solid
+from openscad_util import render
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+trimesh = pytest.importorskip("trimesh")
+shapely = pytest.importorskip("shapely")
+from shapely.geometry import Polygon, box  # noqa: E402
+
+
+def frag(r, fa=3.0, fs=0.3):
+    return int(math.ceil(max(min(360.0 / fa, 2 * math.pi * r / fs), 5)))
+
+
+def circle(r, c=(0.0, 0.0)):
+    n = frag(r)
+    return [(c[0] + r * math.cos(2 * math.pi * i / n), c[1] + r * math.sin(2 * math.pi * i / n)) for i in range(n)]
+
+
+@pytest.fixture(scope="module", params=["four-roller", "cosine-cam"])
+def clamped(request, tmp_path_factory):
+    kind = request.param
+    model = build_model(load_config(ROOT / "examples" / "demo.toml", [f"wave_generator.type={kind}"]))
+    out = tmp_path_factory.mktemp(kind)
+    emit(model, out)
+    render(out / "wave_generator.scad", out / "wg.stl")
+    render(out / "wave_generator.scad", out / "bare.stl", "clamp=false")
+    return kind, model, trimesh.load(out / "wg.stl"), trimesh.load(out / "bare.stl")
+
+
+def test_one_closed_manifold_of_genus_three(clamped):
+    kind, model, mesh, bare = clamped
+    m3 = _m3()
+    man = solid(mesh)
+    assert man.status() == m3.Error.NoError and mesh.is_watertight and mesh.is_winding_consistent
+    assert man.genus() == 3, man.genus()          # bore + screw hole + nut slot
+    assert solid(bare).genus() == 1               # the bare part: the bore only
+
+
+def test_volume_is_the_bare_part_plus_boss_minus_the_voids(clamped):
+    kind, model, mesh, bare = clamped
+    cl, wp = model.housing.clamp, model.wave_parts
+    hole = wp.input
+    B = Polygon(circle(0.5 * hole.diameter)).intersection(box(-10, -10, hole.flat, 10))
+    a, n = 0.5 * cl.hole, 0.5 * cl.nut_flats
+    s0, s1 = cl.nut_offset, cl.nut_offset + cl.nut_width
+    R = box(s0, -n, s1, n)
+    if cl.boss:
+        O = Polygon(circle(0.5 * cl.boss[0]))
+        h, z0 = cl.boss[1], 0.0
+        extra = h * O.difference(B).area
+    else:
+        O = Polygon(wp.profile)
+        h, z0 = wp.width, 0.0
+        extra = 0.0
+    strips = box(0, -a, 1000, a).intersection(O).difference(B).difference(R).area
+    floor = cl.screw_z - cl.nut_flats / math.sqrt(3)
+    voids = R.area * (h - floor) + 2 * a * strips
+    want = bare.volume + extra - voids
+    assert mesh.volume == pytest.approx(want, rel=2e-4), (mesh.volume, want)
+    assert voids > 0 and (not cl.boss or extra > 0)
+
+
+def test_the_set_screw_and_the_nut_fit_in_their_voids(clamped):
+    kind, model, mesh, bare = clamped
+    m3 = _m3()
+    cl, wp = model.housing.clamp, model.wave_parts
+    z = (wp.plate if cl.boss else 0.0) + cl.screw_z
+    part = solid(mesh)
+    # z' (a solid's own axis) -> +x, its x -> y, its y -> z, then moved by t
+    def along_x(m, t):
+        return m.transform(np.array([[0.0, 0.0, 1.0, t[0]], [1.0, 0.0, 0.0, t[1]], [0.0, 1.0, 0.0, t[2]]]))
+
+    # the M3 set screw (3 mm) from the D-flat outwards, its stock length, along +x at the screw's height
+    screw = along_x(m3.Manifold.cylinder(float(cl.length), 1.5, -1.0, 48), (cl.reach, 0.0, z))
+    assert screw.volume() > 30.0
+    assert (part ^ screw).volume() < 1e-6
+    # the nut: 5.5 mm across flats, 2.4 mm thick, flats against the slot's sides, a corner down,
+    # centred on the screw's axis, 0.1 mm from the slot's inner face
+    def nut(flats):
+        r = flats / math.sqrt(3)
+        hexagon = [(r * math.cos(math.radians(90 + 60 * i)), r * math.sin(math.radians(90 + 60 * i))) for i in range(6)]
+        return along_x(m3.Manifold.extrude(m3.CrossSection([hexagon]), 2.4), (cl.nut_offset + 0.1, 0.0, z))
+
+    assert (part ^ nut(5.5)).volume() < 1e-6
+    # and it is the slot that holds it: a nut 0.4 mm larger across flats than the slot hits the part
+    assert (part ^ nut(cl.nut_flats + 0.4)).volume() > 1e-3
