@@ -73,21 +73,26 @@ def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
     for s in hk.screws:
         kit.append(_row("buy", s.item, s.qty, f"ISO 4762 / DIN 912; through {s.grip:g} mm, "
                         f"{s.length - s.grip:g} mm beyond (needs {s.engage[0]:.1f} to {s.engage[1]:.1f})", s.use))
-    kit.append(_row("buy", f"hex nut {model.screw.name}", hk.hub_bolts[0], "ISO 4032 / DIN 934",
-                    "in the output hub's hexagonal pockets"))
     cl = hk.clamp
+    n_clamp = 1 if cl is not None and cl.screw == model.screw.name else 0
+    kit.append(_row("buy", f"hex nut {model.screw.name}", hk.hub_bolts[0] + n_clamp, "ISO 4032 / DIN 934",
+                    f"{hk.hub_bolts[0]} in the output hub's hexagonal pockets" +
+                    (", 1 in the wave generator's clamp" if n_clamp else "")))
     if cl is not None:
         # the clamp's set screw, its length checked in generator.kit.clamp_dims: from the D-flat it
         # passes the whole nut by 0.5 mm or more and ends inside the part
         end = cl.reach + cl.length
-        where = "the boss" if cl.boss else "the cam"
+        where = "the boss" if cl.boss else "the hub" if cl.pocket else "the cam"
         kit.append(_row("buy", f"set screw {cl.screw} x {cl.length}", 1,
                         f"ISO 4029 (cup point); from the D-flat it passes the nut by "
-                        f"{end - cl.nut_offset - cl.nut_width:.2f} mm and ends {cl.outside - end:.2f} mm inside {where}",
+                        f"{end - cl.nut_offset - cl.nut_width:.2f} mm and ends "
+                        + (f"{2 * cl.nut_offset + cl.nut_width - cl.reach - end:.2f} mm short of the key pocket"
+                           if cl.pocket else f"{cl.outside - end:.2f} mm inside {where}"),
                         "fixes the wave generator on the motor shaft, on its D-flat (the clamp)"))
-        kit.append(_row("buy", f"hex nut {cl.screw}", 1, "ISO 4032 / DIN 934",
-                        f"in the wave generator's clamp: the slot open at {where}'s "
-                        f"{'free end' if cl.boss else 'top face'}"))
+        if not n_clamp:
+            kit.append(_row("buy", f"hex nut {cl.screw}", 1, "ISO 4032 / DIN 934",
+                            f"in the wave generator's clamp: the slot open at {where}'s "
+                            f"{'free end' if cl.boss else 'top face' if not cl.pocket else 'end away from the motor'}"))
         from .kit import NEMA17
         for r in buys:
             if r["item"].startswith("stepper motor"):

@@ -93,25 +93,41 @@ class ClampDims:
     length: int                    # the set screw's stock length
     reach: float                   # bore's reach along +x (the D-flat): where the screw's point bears
     outside: float                 # the block's outline along +x (the boss's radius, the cam's rim)
+    pocket: tuple[float, float] | None = None   # dual-disk: the key pocket's end (from the axis) and width
 
     @property
     def scad(self) -> list[float]:
         return [self.hole, self.nut_flats, self.nut_width, self.nut_offset, self.screw_z]
 
 
-def clamp_dims(gs, wp) -> ClampDims | None:
-    """The set-screw clamp of a wave generator on a motor shaft, or None (a hex socket, a dual-disk).
+#: The key pocket of the dual-disk's clamp: longer than a 1.5 mm L key's short arm (ISO 2936: 14 mm) [mm].
+KEY_POCKET = 16.0
+
+
+def _circle_in(p, c, r) -> bool:
+    """Is p inside the polygon OpenSCAD draws for circle(r) about c ($fa = 3, $fs = 0.3)? (its inscribed circle)"""
+    n = math.ceil(max(min(360.0 / 3.0, 2 * math.pi * r / 0.3), 5))
+    return math.hypot(p[0] - c[0], p[1] - c[1]) < r * math.cos(math.pi / n) - 1e-9
+
+
+def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
+    """The set-screw clamp of a wave generator on a motor shaft, or None (a hex socket).
 
     Hole d + printing.hole_clearance (3.4 mm for M3), slot s + c / 2 by m + c / 2 (the nut traps'
-    allowance), three nozzle widths of wall between bore, slot and outside. The roller carrier
-    gets a boss among its pegs, its screw axis a wall above the nut's lower corner, twice that high; a cam takes the clamp in its own width
-    (screw axis at mid-width). The set screw is the shortest stock length that passes the whole
-    nut by 0.5 mm from the flat, and it must end inside the block. A dual-disk's hub is longer
-    than the shaft reaches past the motor plate and its journals are under the bearings, so it
-    keeps its spacer (generator.kit docs, docs/printing.md); a hex socket (hand crank) too.
-    Raises GeometryError (naming the field) where the clamp does not fit.
+    allowance), three nozzle widths of wall between bore, slot and outside; the slot's floor
+    nut_flats / sqrt(3) below the screw (the nut stands on a corner). The roller carrier gets a
+    boss among its pegs, its screw axis a wall above the nut's lower corner, twice that high; a
+    cam takes the clamp in its own width (screw axis at mid-width). A dual-disk's journals are
+    under their bearings and the motor shaft ends inside its hub, so its set screw sits just above
+    the shaft's end (`tip`: its height in the hub's print frame, from housing_kit; 0.5 mm and half
+    the hole above it) and is turned from a key pocket open at the hub's end away from the motor
+    (KEY_POCKET long beyond the slot's outer wall, the hole + 1 mm wide); its slot is open there
+    too. The set screw is the shortest stock length that passes the whole nut by 0.5 mm from the
+    flat, and it must end inside the part. A hex socket (hand crank) has no clamp. Raises
+    GeometryError (naming the field) where the clamp does not fit: the limits of
+    scad/wave_generator.scad's asserts, with the walls on top.
     """
-    if wp.input.kind == "hex" or wp.kind == "disks":
+    if wp.input.kind == "hex" or (wp.kind == "disks" and tip is None):
         return None
     p = gs.printing
     from .bearings import SCREWS as _S
@@ -141,6 +157,39 @@ def clamp_dims(gs, wp) -> ClampDims | None:
             raise GeometryError(f"wave_generator.shaft_size: the clamp's {boss_d:g} mm boss round the input reaches "
                                 f"the rollers' shoulder rings ({2 * (inner - 0.5 * sd):.2f} mm free); allowed: a "
                                 f"smaller shaft_size or printing.screw, or larger rollers")
+    elif wp.kind == "disks":
+        boss = None
+        a = 0.5 * hole
+        p0 = s1 + (s0 - reach)
+        p1 = round(p0 + KEY_POCKET, 2)
+        pw = round(hole + 1.0, 2)
+        W, g = wp.width, wp.gap
+        steps = [0.0, W, W + g] if g > 0 else [0.0, W]
+        top = 2 * W + g
+        zc = math.ceil((max(tip, 0.0) + 0.5 + a) / 0.05 - 1e-9) * 0.05
+        for _ in range(8):   # off the layers' steps
+            if all(abs(z - t) >= 0.05 for z in (zc - a, zc + a, zc + corner) for t in steps):
+                break
+            zc += 0.1
+        zc = round(zc, 2)
+        jd, rr = wp.axle, wp.radius
+        cl = (2 * rr - jd) / 10
+        c0, c1 = wp.centers[0], wp.centers[1]
+
+        def inside(p, z):
+            ok = _circle_in(p, c0, 0.5 * jd)
+            if z > W and g > 0:
+                ok = ok and _circle_in(p, c0, 0.5 * jd + cl) and _circle_in(p, c1, 0.5 * jd + cl)
+            if z > W + g:
+                ok = ok and _circle_in(p, c1, 0.5 * jd)
+            return ok
+        n = 0.5 * nf
+        if not (zc + corner < top and inside((s1 + wall, n), zc + corner) and inside((s1 + wall, -n), zc + corner)
+                and inside((p1 + wall, 0.5 * pw), zc + a) and inside((p1 + wall, -0.5 * pw), zc + a)):
+            raise GeometryError(f"wave_generator.disk_bearing: the dual-disk hub's clamp (set screw at {zc:g} mm, "
+                                f"its nut's slot and the key pocket to {p1:g} mm from the axis) does not fit in the "
+                                f"{jd:g} mm journals; allowed: a larger disk_bearing, or a smaller printing.screw")
+        outside = p1
     else:
         boss = None
         W = wp.width
@@ -159,7 +208,8 @@ def clamp_dims(gs, wp) -> ClampDims | None:
         raise GeometryError(f"printing.screw: no stock {sc.name} set screw fits the clamp: it must pass the nut "
                             f"({lo:.1f} mm from the flat) and end inside the part ({outside - reach:.1f} mm); "
                             f"allowed: another printing.screw")
-    return ClampDims(sc.name, hole, nf, nw, s0, zc, boss, length, round(reach, 4), round(outside, 4))
+    return ClampDims(sc.name, hole, nf, nw, s0, zc, boss, length, round(reach, 4), round(outside, 4),
+                     (p1, pw) if wp.kind == "disks" else None)
 
 
 @dataclass(frozen=True)
@@ -320,8 +370,8 @@ def housing_kit(model: GearModel) -> HousingKit:
 
     screws = kit_screws(model, screw, cup, b, plate, plate_z, z_cs_top, W, n_cs, insert, z_load_top, z_load)
     # the set-screw clamp: where its axis and the motor shaft's end are in the assembly
-    clamp = None if hex_input else clamp_dims(gs, wp)
     tip_z = round(plate_z + plate - NEMA17["shaft_length"], 4) if not hex_input else 0.0
+    clamp = None if hex_input else clamp_dims(gs, wp, None if wg.flip else tip_z - wg.z)
     axis_z, flat_len = 0.0, 0.0
     if clamp is not None:
         axis_z = round(wg.z - (wp.plate + clamp.screw_z) if wg.flip else wg.z + clamp.screw_z, 4)

@@ -271,7 +271,7 @@ module hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_di
 //   hd_wave_generator_disks([[1, 0], [-1, 0]], disk_diameter = 42, disk_width = 7,
 //                        journal_diameter = 30, bore = 8, bore_flat = 3.5, $fn = 96);
 module hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diameter, bore, bore_flat=undef, gap=1,
-                            collar=undef, hex=undef) {
+                            collar=undef, hex=undef, clamp=undef, clamp_pocket=undef) {
     who = "hd_wave_generator_disks()";
     hole_r = _hd_wg_hole_r(bore, hex);
     jd = !is_undef(journal_diameter) ? journal_diameter
@@ -315,7 +315,14 @@ module hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diame
                     gap > 0 ? [[_hd_insert(lens, concat([for (x = x0) [x[2], x[3], x[4]]], [for (x = x1) [x[0], x[1], x[4]]])),
                                 lay[0][1], lay[1][0]]] : [],
                     [[last, lay[1][0], lay[1][1]]]);
-    _hd_layer_stack(layers, _hd_bore_loop(bore, bore_flat, hex));
+    if (is_undef(clamp))
+        _hd_layer_stack(layers, _hd_bore_loop(bore, bore_flat, hex));
+    else {
+        ml = _hd_merge_layers(layers);
+        B = _hd_bore_loop(bore, bore_flat, hex);
+        ok3 = _hd_wg_check_disk_clamp(clamp, clamp_pocket, ml, B, who);
+        _hd_wg_disk_clamp(ml, B, clamp, clamp_pocket);
+    }
     for (i = [0:1]) %translate([centers[i][0], centers[i][1], lay[i][0]])
         linear_extrude(height = disk_width)
             difference() { circle(d = disk_diameter); circle(d = jd); }
@@ -658,3 +665,112 @@ function _hd_wg_offset(l, d) =
       [for (i = [0:n - 1]) let(p = l[i], e1 = p - l[(i + n - 1) % n], e2 = l[(i + 1) % n] - p,
                                n1 = [-e1[1], e1[0]] / norm(e1), n2 = [-e2[1], e2[0]] / norm(e2))
           p + d * (n1 + n2) / (1 + n1 * n2)];
+
+
+// ---------------------------------------------------------------------------------------------
+// The dual-disk hub's clamp.  Both journals are under their bearings and the motor shaft ends
+// inside the hub, so the set screw is reached from the hub's open end (z = 0, away from the
+// motor): its hole runs along +x at height zc from the bore's D-flat through the nut's slot and a
+// wall into a key pocket (x from p0 to p1, |y| <= q) open at z = 0, where a hex key's short arm
+// turns it.  The nut's slot is open at z = 0 too (the nut drops in with the hub upside down and
+// the screw holds it).  One polyhedron of slabs between the levels of the disk layers and of
+// the clamp (zc - a, zc + a, and the slot's roof zc + 2 n / sqrt(3)); each slab's section is a
+// layer loop minus the holes of its height: below the screw's hole the bore, the slot and the
+// pocket; across it one loop (bore, hole, slot, hole, pocket); above it the bore and the slot;
+// above the slot's roof the bore.  Layer loops and hole loops never change at the same level.
+
+// Hole-facing wall triangles between two index lists of one counter-clockwise hole loop.
+function _hd_wg_hole_wall_idx(lo, hi) =
+    let(n = len(lo)) [for (i = [0:n - 1]) let(j = (i + 1) % n) each [[lo[i], hi[i], hi[j]], [lo[i], hi[j], lo[j]]]];
+
+// layers: [[loop, z0, z1], ...] (star-shaped, each holding its crossings with its neighbours, as
+// hd_wave_generator_disks() builds them); B: the input hole; clamp = [hole, nut_flats, nut_width,
+// nut_offset, screw_z]; pocket = [p1, width]: the key pocket from the slot's outer wall
+// (nut_offset + nut_width + wall, wall = p0 - s1 = the slot's inner wall, nut_offset - reach) to p1.
+module _hd_wg_disk_clamp(layers, B, clamp, pocket) {
+    a = clamp[0] / 2; n = clamp[1] / 2; s0 = clamp[3]; s1 = s0 + clamp[2]; zc = clamp[4];
+    bx = max([for (p = B) p[0]]);
+    p0 = s1 + (s0 - bx); p1 = pocket[0]; q = pocket[1] / 2;
+    zA = zc - a; zB = zc + a; zN = zc + 2 * n / sqrt(3);
+    nl = len(layers);
+    top_z = layers[nl - 1][2];
+    // bridges: the bore's towards 180 deg, the slot's and the pocket's radially from their outer corners
+    aR = _hd_ang([s1, n]); aP = _hd_ang([p1, q]);
+    L = _hd_wg_clamp_loops(layers[0][0], B, a, n, s0, s1);
+    B2 = L[1]; R = L[2]; iBp = L[5]; iBm = L[6]; nB = len(B2);
+    P = [[p0, -q], [p1, -q], [p1, q], [p0, q], [p0, a], [p0, -a]];
+    loops = [for (k = [0:nl - 1]) k == 0 ? _hd_with_rays(layers[0][0], [180, aR, aP])[0]
+                                  : k == nl - 1 ? _hd_with_rays(layers[k][0], [180])[0] : layers[k][0]];
+    r0 = _hd_with_rays(layers[0][0], [180, aR, aP])[1];
+    rt = _hd_with_rays(layers[nl - 1][0], [180])[1];
+    lv = _hd_sort_nums(concat([for (l = layers) l[1]], [top_z, zA, zB, zN]));
+    nlev = len(lv);
+    // which layer a slab [lv[i], lv[i + 1]] is in; which holes it has (0 below the hole, 1 across, 2 above, 3 above the slot)
+    lay = [for (i = [0:nlev - 2]) let(m = (lv[i] + lv[i + 1]) / 2) [for (k = [0:nl - 1]) if (layers[k][1] <= m && m <= layers[k][2]) k][0]];
+    hs = [for (i = [0:nlev - 2]) let(m = (lv[i] + lv[i + 1]) / 2) m < zA ? 0 : m < zB ? 1 : m < zN ? 2 : 3];
+    // rings per level: the loop of the slab below, of the slab above (the same ring when equal), B2, R, P
+    below = [for (i = [0:nlev - 1]) i == 0 ? lay[0] : lay[i - 1]];
+    above = [for (i = [0:nlev - 1]) i == nlev - 1 ? lay[nlev - 2] : lay[i]];
+    rings = [for (i = [0:nlev - 1]) each concat([[loops[below[i]], lv[i]]],
+                                               below[i] == above[i] ? [] : [[loops[above[i]], lv[i]]],
+                                               [[B2, lv[i]], [R, lv[i]], [P, lv[i]]])];
+    off = _hd_offsets([for (r = rings) r[0]]);
+    first = [for (i = 0, r = 0; i < nlev; r = r + (below[i] == above[i] ? 4 : 5), i = i + 1) r];
+    oB = function(i) off[first[i]];                                   // the loop below level i
+    oA = function(i) off[first[i] + (below[i] == above[i] ? 0 : 1)];  // the loop above
+    hB = function(i) off[first[i] + (below[i] == above[i] ? 1 : 2)];
+    hR = function(i) hB(i) + nB;
+    hP = function(i) hR(i) + 8;
+    seq = function(o, m) [for (j = [0:m - 1]) o + j];
+    rev = function(f) [for (j = [len(f) - 1:-1:0]) f[j]];
+    H = function(i) concat([hR(i) + 7, hR(i) + 0, hR(i) + 1, hR(i) + 2, hP(i) + 5, hP(i) + 0, hP(i) + 1, hP(i) + 2,
+                            hP(i) + 3, hP(i) + 4, hR(i) + 3, hR(i) + 4, hR(i) + 5, hR(i) + 6],
+                           [for (j = _hd_wg_run(iBp, iBm, 1, nB)) hB(i) + j]);
+    holes_at = function(i, h) h == 0 ? [[seq(hB(i), nB), _hd_extreme(B2, [-1, 0]), r0[0]], [seq(hR(i), 8), 4, r0[1]],
+                                        [seq(hP(i), 6), 2, r0[2]]]
+                               : [[seq(hB(i), nB), _hd_extreme(B2, [-1, 0]), rt[0]]];
+    walls = [for (s = [0:nlev - 2]) let(i = s, j = s + 1, h = hs[s], nO = len(loops[lay[s]])) each concat(
+        _hd_wall(oA(i), oB(j), nO),
+        h == 1 ? _hd_wg_hole_wall_idx(H(i), H(j)) : _hd_wall(hB(i), hB(j), nB, hole=true),
+        h == 0 || h == 2 ? _hd_wall(hR(i), hR(j), 8, hole=true) : [],
+        h == 0 ? _hd_wall(hP(i), hP(j), 6, hole=true) : [])];
+    inner = function(i) concat([hR(i) + 7, hR(i) + 6], [for (j = _hd_wg_run(iBp, iBm, -1, nB)) hB(i) + j]);
+    middle = function(i) [hR(i) + 2, hP(i) + 5, hP(i) + 4, hR(i) + 3];
+    steps = [for (i = [1:nlev - 2]) each
+        lv[i] == zA ? [inner(i), middle(i)]
+        : lv[i] == zB ? [rev(inner(i)), rev(middle(i)), rev(seq(hP(i), 6))]
+        : lv[i] == zN ? [rev(seq(hR(i), 8))]
+        : below[i] == above[i] ? []
+        : concat(_hd_outside_faces(loops[below[i]], oB(i), loops[above[i]], oA(i)),
+                 [for (f = _hd_outside_faces(loops[above[i]], oA(i), loops[below[i]], oB(i))) rev(f)])];
+    bottom = _hd_keyhole(seq(oA(0), len(loops[lay[0]])), holes_at(0, 0));
+    top = _hd_keyhole(seq(oB(nlev - 1), len(loops[lay[nlev - 2]])), holes_at(nlev - 1, 3));
+    _hd_polyhedron(rings, concat([rev(bottom), top], steps, walls));
+}
+
+// Numbers sorted ascending, duplicates (closer than 1e-9) removed.
+function _hd_sort_nums(l) = let(s = [for (x = _hd_sort([for (v = l) [v, v]])) x[0]])
+    [for (i = [0:len(s) - 1]) if (i == 0 || s[i] - s[i - 1] > 1e-9) s[i]];
+
+// Checks the dual-disk clamp against the hub's layers; returns true.  Mirrored by
+// generator.kit.clamp_dims(): the pocket and the slot inside the layers they cross, the clamp's
+// levels (zc - a, zc + a, the slot's roof) inside the hub and off the layers' steps.
+function _hd_wg_check_disk_clamp(clamp, pocket, layers, B, who) =
+    let(ok = is_list(clamp) && len(clamp) == 5 && len([for (c = clamp) if (!_hd_pos(c)) 1]) == 0
+             && is_list(pocket) && len(pocket) == 2 && _hd_pos(pocket[0]) && _hd_pos(pocket[1]))
+    assert(ok, str(who, ": clamp must be undef or [hole, nut_flats, nut_width, nut_offset, screw_z] and clamp_pocket ",
+                   "[end, width], all numbers > 0 (mm), got ", clamp, ", ", pocket))
+    let(a = clamp[0] / 2, n = clamp[1] / 2, s0 = clamp[3], s1 = s0 + clamp[2], zc = clamp[4],
+        bx = max([for (p = B) p[0]]), by = max([for (p = B) abs(p[1])]), p0 = s1 + (s0 - bx), q = pocket[1] / 2,
+        zs = [zc - a, zc + a, zc + 2 * n / sqrt(3)], top = layers[len(layers) - 1][2],
+        steps = [for (l = layers) l[1]],
+        inside = function(p, z) len([for (l = layers) if (l[1] < z && l[2] > 0 && !_hd_inside_star(l[0], p)) 1]) == 0)
+    assert(a < n && a < by && a < q, str(who, ": the set screw's hole (", 2 * a, " mm) must be narrower than the nut's slot, ",
+                                         "the bore and the key pocket"))
+    assert(s0 > bx && pocket[0] > p0, str(who, ": nut_offset must be more than the bore's reach (", bx,
+                                          " mm) and the pocket must end beyond ", p0, " mm"))
+    assert(zs[0] > 0 && zs[2] < top && min([for (z = zs, t = steps) abs(z - t)]) > 0.01,
+           str(who, ": screw_z must put the clamp inside the hub (0 to ", top, " mm) off the layers' steps ", steps, ", got ", zc))
+    assert(inside([s1, n], zs[2]) && inside([s1, -n], zs[2]) && inside([pocket[0], q], zs[1]) && inside([pocket[0], -q], zs[1]),
+           str(who, ": the nut's slot and the key pocket must lie inside the hub's layers"))
+    true;

@@ -335,8 +335,16 @@ def thinnest_wall(mesh, model, part) -> tuple[float, str]:
     angles = [0.37, 90.37]
     if part == "wave_generator" and len(model.wave_parts.centers):
         angles += [math.degrees(math.atan2(c[1], c[0])) for c in model.wave_parts.centers]
+    # The set-screw clamp near the axis (its hole meets the nut's slot at a corner, which a section
+    # plane at an angle cuts into slivers that are no wall) is left to the horizontal sections above
+    # and to tests/test_wave_clamp.py.
+    cl = model.housing.clamp if part == "wave_generator" else None
     for phi in angles:
         sec = polygons(man.rotate((0, 0, -phi)).rotate((90, 0, 0)).slice(0.0))
+        if cl is not None:
+            from shapely.geometry import box as _box
+            r = cl.nut_offset + cl.nut_width + 3 * model.gear_set["printing.nozzle"] + 0.5
+            sec = sec.difference(_box(-r, -1e3, r, 1e3))
         w = line_walls(sec)
         if w < best:
             best, where = w, f"axial section at {phi:.1f} deg"

@@ -230,7 +230,11 @@ def test_bill_of_materials_lists_the_kit(kit):
     hk = kit["hk"]
     assert items[f"ball bearing {hk.bearing.name}"] == 1
     assert items["heat-set insert M3"] == hk.bolt_count + hk.load_bolts[0]
-    assert items["hex nut M3"] == model_hub_bolts(kit)
+    assert items["hex nut M3"] == model_hub_bolts(kit) + 1          # and the wave generator's clamp
+    cl = hk.clamp
+    assert items[f"set screw M3 x {cl.length}"] == 1
+    # the set screw from the D-flat: through the whole nut's slot, and ending inside the boss
+    assert cl.reach + cl.length >= cl.nut_offset + cl.nut_width + 0.5 and cl.reach + cl.length <= cl.outside
     assert sum(q for i, q in items.items() if i.startswith("socket head cap screw")) == hk.bolt_count + 6 + 4
     assert all(re.match(r"socket head cap screw M\d(\.\d)? x \d+$", i) for i in items if i.startswith("socket"))
     assert "output flange" not in {r["item"] for r in rows}

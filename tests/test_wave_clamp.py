@@ -38,10 +38,11 @@ def circle(r, c=(0.0, 0.0)):
     return [(c[0] + r * math.cos(2 * math.pi * i / n), c[1] + r * math.sin(2 * math.pi * i / n)) for i in range(n)]
 
 
-@pytest.fixture(scope="module", params=["four-roller", "cosine-cam"])
+@pytest.fixture(scope="module", params=["four-roller", "cosine-cam", "dual-disk"])
 def clamped(request, tmp_path_factory):
     kind = request.param
-    model = build_model(load_config(ROOT / "examples" / "demo.toml", [f"wave_generator.type={kind}"]))
+    extra = ["flexspline.width=21"] if kind == "dual-disk" else []
+    model = build_model(load_config(ROOT / "examples" / "demo.toml", [f"wave_generator.type={kind}"] + extra))
     out = tmp_path_factory.mktemp(kind)
     emit(model, out)
     render(out / "wave_generator.scad", out / "wg.stl")
@@ -66,17 +67,25 @@ def test_volume_is_the_bare_part_plus_boss_minus_the_voids(clamped):
     a, n = 0.5 * cl.hole, 0.5 * cl.nut_flats
     s0, s1 = cl.nut_offset, cl.nut_offset + cl.nut_width
     R = box(s0, -n, s1, n)
-    if cl.boss:
-        O = Polygon(circle(0.5 * cl.boss[0]))
-        h, z0 = cl.boss[1], 0.0
-        extra = h * O.difference(B).area
-    else:
-        O = Polygon(wp.profile)
-        h, z0 = wp.width, 0.0
-        extra = 0.0
-    strips = box(0, -a, 1000, a).intersection(O).difference(B).difference(R).area
+    roof = cl.screw_z + cl.nut_flats / math.sqrt(3)
     floor = cl.screw_z - cl.nut_flats / math.sqrt(3)
-    voids = R.area * (h - floor) + 2 * a * strips
+    if cl.pocket:   # dual-disk: the slot (to its roof) and the key pocket (to the hole's top) open at z = 0
+        p0 = s1 + (s0 - hole.flat)
+        P = box(p0, -0.5 * cl.pocket[1], cl.pocket[0], 0.5 * cl.pocket[1])
+        extra = 0.0
+        strips = box(0, -a, s0, a).difference(B).area + box(s1, -a, p0, a).area
+        voids = R.area * roof + P.area * (cl.screw_z + a) + 2 * a * strips
+    else:
+        if cl.boss:
+            O = Polygon(circle(0.5 * cl.boss[0]))
+            h = cl.boss[1]
+            extra = h * O.difference(B).area
+        else:
+            O = Polygon(wp.profile)
+            h = wp.width
+            extra = 0.0
+        strips = box(0, -a, 1000, a).intersection(O).difference(B).difference(R).area
+        voids = R.area * (h - floor) + 2 * a * strips
     want = bare.volume + extra - voids
     assert mesh.volume == pytest.approx(want, rel=2e-4), (mesh.volume, want)
     assert voids > 0 and (not cl.boss or extra > 0)
@@ -106,3 +115,22 @@ def test_the_set_screw_and_the_nut_fit_in_their_voids(clamped):
     assert (part ^ nut(5.5)).volume() < 1e-6
     # and it is the slot that holds it: a nut 0.4 mm larger across flats than the slot hits the part
     assert (part ^ nut(cl.nut_flats + 0.4)).volume() > 1e-3
+
+
+def test_the_motor_shaft_reaches_the_set_screw(clamped):
+    """The screw's hole, found on the placed mesh (its floor: up-facing faces at the hole's bottom
+    beside the bore), lies above the end of the NEMA 17's 24 mm shaft in the assembly."""
+    kind, model, mesh, bare = clamped
+    cl, hk = model.housing.clamp, model.housing
+    P = model.placements["wave_generator"].matrix()
+    z0 = (model.wave_parts.plate if cl.boss else 0.0) + cl.screw_z
+    v = mesh.vertices[mesh.faces]
+    c = v.mean(axis=1)
+    up = mesh.face_normals[:, 2] > 0.999 if not P[2, 2] < 0 else mesh.face_normals[:, 2] < -0.999
+    hole_floor = up & (np.abs(c[:, 2] - (z0 - 0.5 * cl.hole if not P[2, 2] < 0 else z0 + 0.5 * cl.hole)) < 1e-3) \
+        & (c[:, 0] > 0) & (c[:, 0] < cl.nut_offset) & (np.abs(c[:, 1]) < 0.5 * cl.hole)
+    assert hole_floor.any()
+    placed = (P[:3, :3] @ c[hole_floor].T).T + P[:3, 3]
+    lowest = placed[:, 2].min()
+    assert lowest >= hk.shaft_tip_z + 0.5 - 1e-6, (lowest, hk.shaft_tip_z)
+    assert placed[:, 2].max() <= hk.plate_z + hk.plate     # and below the motor's face
