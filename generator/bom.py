@@ -86,7 +86,8 @@ def _with_kit(model: GearModel, hk, rows: list[dict]) -> list[dict]:
         kit.append(_row("buy", f"set screw {cl.screw} x {cl.length}", 1,
                         f"ISO 4029 (cup point); from the D-flat it passes the nut by "
                         f"{end - cl.nut_offset - cl.nut_width:.2f} mm and ends "
-                        + (f"{2 * cl.nut_offset + cl.nut_width - cl.reach - end:.2f} mm short of the key pocket"
+                        + ((f"{2 * cl.nut_offset + cl.nut_width - cl.reach - end:.2f} mm short of the key pocket"
+                            if 2 * cl.nut_offset + cl.nut_width - cl.reach - end > 0.005 else "flush with the key pocket")
                            if cl.pocket else f"{cl.outside - end:.2f} mm inside {where}"),
                         "fixes the wave generator on the motor shaft, on its D-flat (the clamp)"))
         if not n_clamp:
@@ -124,8 +125,8 @@ def _bom_rows(model: GearModel) -> list[dict]:
         _row("print", "output flange", 1, f"output_flange.stl, {RIGID}", "bolted under the flexspline's hub; "
              "print nut traps down"),
         _row("print", "spacer", 1, f"spacer.stl, {RIGID}",
-             "holds the wave generator in the tooth ring's plane (the hand crank's and the dual-disk's only axial "
-             "stop; a greased end stop under a clamped wave generator); print upright"),
+             "holds the hand crank's wave generator in the tooth ring's plane; under a clamped one it stops 0.5 mm "
+             "short and only catches it should the set screw slip; print upright"),
     ]
     if wp.bearing is not None:
         n = len(wp.centers)

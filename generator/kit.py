@@ -94,6 +94,7 @@ class ClampDims:
     reach: float                   # bore's reach along +x (the D-flat): where the screw's point bears
     outside: float                 # the block's outline along +x (the boss's radius, the cam's rim)
     pocket: tuple[float, float] | None = None   # dual-disk: the key pocket's end (from the axis) and width
+    catch: float = RUN_GAP         # the spacer stops this short of the clamped wave generator
 
     @property
     def scad(self) -> list[float]:

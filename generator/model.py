@@ -410,7 +410,10 @@ def build_model(gs: GearSet, command: str = "") -> GearModel:
     screw = SCREWS[gs.printing["screw"]]
     flange_t = kit_dims(gs, cup, wp, 0.0).flange_thickness
     places, bottom = part_placements(gs, cup, wp, flange_t)
-    kit = kit_dims(gs, cup, wp, bottom - cup.hub_thickness)
+    # a clamped wave generator (every type on a motor shaft) keeps a running gap above the spacer,
+    # which then only catches it should the set screw slip; a hand crank's rests on it
+    from .kit import RUN_GAP
+    kit = kit_dims(gs, cup, wp, bottom - cup.hub_thickness - (RUN_GAP if wp.input.kind != "hex" else 0.0))
     warnings = design.warnings(cup, kit, cs.root_radius + rim)
     space = emitted_space(design) if design.conjugate else None
     from . import __version__
