@@ -343,7 +343,8 @@ def thinnest_wall(mesh, model, part) -> tuple[float, str]:
         sec = polygons(man.rotate((0, 0, -phi)).rotate((90, 0, 0)).slice(0.0))
         if cl is not None:
             from shapely.geometry import box as _box
-            r = cl.nut_offset + cl.nut_width + 3 * model.gear_set["printing.nozzle"] + 0.5
+            r = max(cl.nut_offset + cl.nut_width + 3 * model.gear_set["printing.nozzle"] + 0.5,
+                    0.5 * cl.boss[0] if cl.boss else 0.0)
             sec = sec.difference(_box(-r, -1e3, r, 1e3))
         w = line_walls(sec)
         if w < best:

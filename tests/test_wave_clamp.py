@@ -134,3 +134,51 @@ def test_the_motor_shaft_reaches_the_set_screw(clamped):
     lowest = placed[:, 2].min()
     assert lowest >= hk.shaft_tip_z + 0.5 - 1e-6, (lowest, hk.shaft_tip_z)
     assert placed[:, 2].max() <= hk.plate_z + hk.plate     # and below the motor's face
+
+
+def test_the_clamps_walls_are_two_nozzle_widths(clamped):
+    """Measured on the mesh's sections: along the line y = 0.3 mm beside the nut (a horizontal
+    section) the walls from the slot to the bore's flat and to the outline (or the key pocket), and
+    across the slot's closed end (an axial section at y = 0.3 mm) its floor or roof, each at least
+    two nozzle widths (test_demo's axial sections leave the clamp's corner to this test)."""
+    from shapely.geometry import LineString
+    from mesh_util import polygons
+    kind, model, mesh, bare = clamped
+    cl, wp = model.housing.clamp, model.wave_parts
+    need = 2 * model.gear_set["printing.nozzle"]
+    man = solid(mesh)
+    base = wp.plate if cl.boss else 0.0
+    zc = base + cl.screw_z
+    corner = cl.nut_flats / math.sqrt(3)
+    mid = cl.nut_offset + 0.5 * cl.nut_width
+
+    def pieces(geom, line):
+        cut = geom.intersection(line)
+        parts = getattr(cut, "geoms", [cut])
+        return sorted((min(c.coords[0][k], c.coords[-1][k]), max(c.coords[0][k], c.coords[-1][k]))
+                      for c in parts if c.length > 1e-9 for k in [0 if line.coords[0][1] == line.coords[1][1] else 1])
+
+    def run_at(runs, x):
+        return next(b - a for a, b in runs if a - 1e-9 <= x <= b + 1e-9)
+
+    # beside the nut, off the screw's hole (below it for the dual-disk, whose slot opens at z = 0)
+    z = zc - 0.5 * (0.5 * cl.hole + corner) if cl.pocket else zc + 0.5 * (0.5 * cl.hole + corner)
+    runs = pieces(polygons(man.slice(float(z))), LineString([(-200, 0.3), (200, 0.3)]))
+    inner = run_at(runs, cl.nut_offset - 0.01)
+    outer = run_at(runs, cl.nut_offset + cl.nut_width + 0.01)
+    assert inner == pytest.approx(cl.nut_offset - cl.reach, abs=1e-6) and inner >= need
+    assert outer >= need
+    if cl.pocket:
+        assert outer == pytest.approx(cl.nut_offset - cl.reach, abs=1e-6)      # the wall to the key pocket
+    else:
+        assert outer == pytest.approx(cl.outside - cl.nut_offset - cl.nut_width, abs=0.05)
+    # the slot's closed end: an axial section in the plane y = 0.3 mm, cut along x = mid
+    sec = polygons(man.translate([0.0, -0.3, 0.0]).rotate([90.0, 0.0, 0.0]).slice(0.0))
+    flip = sec.bounds[1] < -1e-6            # the section's second coordinate is -z
+    runs = pieces(sec, LineString([(mid, -500), (mid, 500)]))
+    runs = sorted((-b, -a) for a, b in runs) if flip else runs
+    if cl.pocket:
+        end = run_at(runs, zc + corner + 0.01)      # the roof above the nut's upper corner
+    else:
+        end = run_at(runs, zc - corner - 0.01)      # the floor under the nut's lower corner
+    assert end >= need, end
