@@ -6,7 +6,7 @@ same way, in the same run. The floor is what OpenSCAD needs just to read and wri
 so the ratio says how much time the part's own SCAD (functions, 2D booleans, any CGAL 3D
 boolean) adds. Target: every printable part <= 2x its floor. The wave generator is measured for
 each of the five types (``--set wave_generator.type=...``; the dual-disk with a 21 mm tooth ring,
-as examples/demo.toml says). Then a clean ``make -j2 stl`` of the gear set, and with
+as examples/demo.toml says), and so for examples/paper.toml (``--wave-also``). Then a clean ``make -j2 stl`` of the gear set, and with
 ``--against DIR`` (another checkout with its own .venv, e.g. an older commit) the same make
 there, in the same run, for the speed-up.
 
@@ -117,6 +117,8 @@ def main() -> int:
     ap.add_argument("--config", default=str(ROOT / "examples" / "demo.toml"))
     ap.add_argument("--runs", type=int, default=3, help="exports per file (best CPU time)")
     ap.add_argument("--no-make", action="store_true", help="skip the whole-make timing")
+    ap.add_argument("--wave-also", nargs="*", default=[str(ROOT / "examples" / "paper.toml")],
+                    help="other gear sets whose wave generators (all five types) to time too")
     ap.add_argument("--against", help="another checkout (with its .venv) whose clean make to time in the same run")
     args = ap.parse_args()
     openscad = shutil.which(os.environ.get("OPENSCAD", "openscad"))  # the one make uses
@@ -135,6 +137,13 @@ def main() -> int:
         if kind != configured:
             oks += part_rows(openscad, args.config, [f"wave_generator.type={kind}"] + EXTRA.get(kind, []),
                              ("wave_generator",), args.runs, f" ({kind})")
+    for also in args.wave_also:
+        if Path(also).resolve() == Path(args.config).resolve():
+            continue
+        print(f"  wave generators of {also} (every type; clamped on the motor shaft):")
+        for kind in WAVE_TYPES:
+            oks += part_rows(openscad, also, [f"wave_generator.type={kind}"], ("wave_generator",), args.runs,
+                             f" ({Path(also).stem}, {kind})")
     print(f"  printable parts within {TARGET_RATIO:g}x of their floor: {sum(oks)} of {len(oks)}")
     if not args.no_make:
         dt, ok, err = clean_make(ROOT, args.config)
