@@ -141,7 +141,12 @@ def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
     reach = wp.input.flat if wp.input.flat else 0.5 * wp.input.diameter
     s0 = round(reach + wall, 4)
     s1 = s0 + nw
-    if not 0.5 * hole < 0.5 * wp.input.diameter:
+    # the bore as OpenSCAD draws it ($fa = 3, $fs = 0.3): its half-height, which the hole must be narrower than
+    rb = 0.5 * wp.input.diameter
+    nb = math.ceil(max(min(360.0 / 3.0, 2 * math.pi * rb / 0.3), 5))
+    by = max(abs(rb * math.sin(2 * math.pi * i / nb)) for i in range(nb))
+    # (the hole, d + c, is always narrower than the nut's slot, s + c / 2: c <= 2 < 2 (s - d) for M2 to M5)
+    if not 0.5 * hole < by:
         raise GeometryError(f"printing.screw: the {sc.name} set screw's {hole:g} mm hole is wider than the "
                             f"{wp.input.diameter:g} mm input bore; allowed: a smaller printing.screw, or a larger "
                             f"wave_generator.shaft_size")

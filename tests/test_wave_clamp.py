@@ -182,3 +182,26 @@ def test_the_clamps_walls_are_two_nozzle_widths(clamped):
     else:
         end = run_at(runs, zc - corner - 0.01)      # the floor under the nut's lower corner
     assert end >= need, end
+
+
+@pytest.mark.parametrize("sets, field", [
+    (["wave_generator.type=cosine-cam", "flexspline.width=6.5"], "flexspline.width"),   # the nut's slot needs 6.58 mm
+    (["printing.screw=M5"], "printing.screw"),                                            # a 5.4 mm hole in a 5.15 mm bore
+])
+def test_check_refuses_a_clamp_that_does_not_fit_with_one_line(capsys, tmp_path, sets, field):
+    from cli_util import run_cli
+    out = tmp_path / "out"
+    code, _, err = run_cli(capsys, "check", str(ROOT / "examples" / "demo.toml"), *[a for s in sets for a in ("--set", s)])
+    assert code == 2 and err.count("\n") == 1 and err.startswith(f"hdgear: error: {field}: "), err
+    code, _, err = run_cli(capsys, "scad", str(ROOT / "examples" / "demo.toml"), "--out", str(out),
+                           *[a for s in sets for a in ("--set", s)])
+    assert code == 2 and err.startswith(f"hdgear: error: {field}: ") and not out.exists()
+
+
+def test_a_cam_just_wide_enough_renders(tmp_path):
+    """The other side of the limit: at 6.6 mm (> 2 x 5.7 / sqrt(3)) hdgear builds it and OpenSCAD renders it."""
+    model = build_model(load_config(ROOT / "examples" / "demo.toml",
+                                    ["wave_generator.type=cosine-cam", "flexspline.width=6.6"]))
+    emit(model, tmp_path / "o")
+    render(tmp_path / "o" / "wave_generator.scad", tmp_path / "wg.stl")
+    assert solid(trimesh.load(tmp_path / "wg.stl")).genus() == 3
