@@ -494,7 +494,9 @@ def test_bill_of_materials():
     kinds = {r["item"]: r for r in rows}
     assert kinds["ball bearing 608"]["qty"] == 4
     # the housing kit (tests/test_kit.py): the hub screws reach through the output hub's journal
-    assert kinds["socket head cap screw M3 x 25"]["qty"] == 6 and kinds["hex nut M3"]["qty"] == 6
+    # and the hub nuts, one more for the wave generator's clamp, and its set screw
+    assert kinds["socket head cap screw M3 x 25"]["qty"] == 6 and kinds["hex nut M3"]["qty"] == 6 + 1
+    assert kinds["set screw M3 x 5"]["qty"] == 1
     # output_flange -> the kit's 4 parts and 4 fit coupons
     assert sum(r["kind"] == "print" for r in rows) == len(PRINTED) - 1 + 4 + 4
     assert bom_markdown(rows).count("\n") == len(rows) + 1
@@ -503,6 +505,7 @@ def test_bill_of_materials():
     rows = bom(build_model(demo("two-roller", "wave_generator.shaft=hex")))
     items = {r["item"]: r["qty"] for r in rows}
     assert items["ball bearing 608"] == 2 and "hex key 5 mm" in items
+    assert items["hex nut M3"] == 6 and not any(i.startswith("set screw") for i in items)   # the crank: no clamp
 
 
 @needs_openscad
