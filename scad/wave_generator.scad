@@ -696,13 +696,16 @@ module _hd_wg_disk_clamp(layers, B, clamp, pocket) {
     top_z = layers[nl - 1][2];
     // bridges: the bore's towards 180 deg, the slot's and the pocket's radially from their outer corners
     aR = _hd_ang([s1, n]); aP = _hd_ang([p1, q]);
-    L = _hd_wg_clamp_loops(layers[0][0], B, a, n, s0, s1);
-    B2 = L[1]; R = L[2]; iBp = L[5]; iBm = L[6]; nB = len(B2);
+    bh = [_hd_wg_line_hit(B, a), _hd_wg_line_hit(B, -a)];
+    B2 = _hd_dedup(_hd_insert(B, bh));
+    iBp = _hd_wg_index_of(B2, bh[0][2]); iBm = _hd_wg_index_of(B2, bh[1][2]); nB = len(B2);
+    R = [[s0, -n], [s1, -n], [s1, -a], [s1, a], [s1, n], [s0, n], [s0, a], [s0, -a]];
     P = [[p0, -q], [p1, -q], [p1, q], [p0, q], [p0, a], [p0, -a]];
-    loops = [for (k = [0:nl - 1]) k == 0 ? _hd_with_rays(layers[0][0], [180, aR, aP])[0]
-                                  : k == nl - 1 ? _hd_with_rays(layers[k][0], [180])[0] : layers[k][0]];
-    r0 = _hd_with_rays(layers[0][0], [180, aR, aP])[1];
-    rt = _hd_with_rays(layers[nl - 1][0], [180])[1];
+    w0 = _hd_with_rays(layers[0][0], [180, aR, aP]);
+    wt = _hd_with_rays(layers[nl - 1][0], [180]);
+    loops = [for (k = [0:nl - 1]) k == 0 ? w0[0] : k == nl - 1 ? wt[0] : layers[k][0]];
+    r0 = w0[1];
+    rt = wt[1];
     lv = _hd_sort_nums(concat([for (l = layers) l[1]], [top_z, zA, zB, zN]));
     nlev = len(lv);
     // which layer a slab [lv[i], lv[i + 1]] is in; which holes it has (0 below the hole, 1 across, 2 above, 3 above the slot)
