@@ -18,6 +18,11 @@
 //     generator: two eccentric journals, one per axial layer, for the two
 //     bearings whose outer races are the disks, with a spacer collar
 //     between them.  The bearings are `%` ghosts.
+//   * every one of them optionally with a set-screw clamp (`clamp`): a square
+//     hole through the bore's D-flat and a slot for the screw's nut, in the
+//     cam's own width, in a boss among the roller carrier's pegs, or beside a
+//     key pocket at the dual-disk hub's end away from the motor; still one
+//     polyhedron (slabs whose loops share their vertices).
 //   * hd_wave_generator_spacer(): a plain (optionally chamfered) tube for the
 //     axial stack, e.g. between the flexspline's hub and the wave
 //     generator.  One extrusion (or rotate_extrude()).
@@ -54,7 +59,7 @@ include <_hd_common.scad>
 // Topics: Harmonic Drive, Wave Generator
 // See Also: hd_wave_generator_bore2d(), hd_wave_generator_cam_wall()
 // Usage:
-//   hd_wave_generator_cam(profile, width, bore, [bore_flat=], [hex=], [gap=]);
+//   hd_wave_generator_cam(profile, width, bore, [bore_flat=], [hex=], [gap=], [clamp=]);
 // Description:
 //   Extrudes `profile` (the cam's closed outline, e.g. an ellipse or the
 //   cosine cam r = r0 + w0 cos(2 theta) computed by the generator) from
@@ -71,6 +76,13 @@ include <_hd_common.scad>
 //   The hole must lie inside the profile with some material around it; the
 //   module asserts that the thinnest wall between hole and (offset) profile,
 //   hd_wave_generator_cam_wall(profile, bore, bore_flat, hex) - gap, is positive.
+//   .
+//   With `clamp` the cam clamps itself onto the motor shaft: a square hole for
+//   a set screw along +x at height screw_z, from the bore's D-flat out to the
+//   cam's rim, through a slot for the screw's nut (open at the top face, its
+//   floor under the nut's lower corner, 2 nut_flats / (2 sqrt(3)) below the
+//   screw).  The part is then one polyhedron of four slabs whose loops share
+//   their vertices (no 3D boolean); the hole's flat roof is a short bridge.
 // Arguments:
 //   profile = the cam's closed outline, a list of >= 3 [x, y] points [mm] around the origin.
 //   width = axial width of the cam [mm], > 0.
@@ -79,6 +91,10 @@ include <_hd_common.scad>
 //   bore_flat = undef for a round bore, or the distance from the bore centre to the D-flat [mm], 0 < bore_flat < bore / 2. Default: undef
 //   hex = undef, or the size across flats of a hexagon socket [mm], > 0, used instead of the bore. Default: undef
 //   gap = inward offset of the profile [mm], >= 0. Default: 0
+//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] [mm]: the square hole's side, the nut slot's width and thickness, its inner face's distance from the axis (more than the bore's reach along +x), the screw axis's height (the slot inside the cam). Default: undef
+// Example(3D): A cam clamped on a 5 mm D-shaft with an M3 set screw and nut.
+//   ell = [for (i = [0:179]) [20.6 * cos(2 * i), 19.4 * sin(2 * i)]];
+//   hd_wave_generator_cam(ell, width = 8, bore = 5.15, bore_flat = 2.075, clamp = [3.4, 5.7, 2.6, 3.3, 4], $fn = 48);
 // Example(3D): An elliptical cam, semi-axes 20.6 and 19.4 mm, with a 5 mm D-bore (flat at 2 mm).
 //   ell = [for (i = [0:179]) [20.6 * cos(2 * i), 19.4 * sin(2 * i)]];
 //   hd_wave_generator_cam(ell, width = 8, bore = 5, bore_flat = 2, $fn = 48);
@@ -116,7 +132,7 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
 // Topics: Harmonic Drive, Wave Generator
 // See Also: hd_wave_generator_roller_span(), hd_wave_generator_cam(), hd_wave_generator_disks()
 // Usage:
-//   hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_diameter, plate_width, hub_diameter, bore, [bore_flat=], [axle=], [shoulder=], [shoulder_diameter=], [boss_diameter=], [hex=]);
+//   hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_diameter, plate_width, hub_diameter, bore, [bore_flat=], [axle=], [shoulder=], [shoulder_diameter=], [boss_diameter=], [hex=], [clamp=], [clamp_boss=]);
 //   hd_wave_generator_rollers(centers, roller_diameter=, roller_width=, plate_width=, bore=, [bore_flat=], ...);   // axle and hub from the defaults
 // Description:
 //   The rollers (ball bearings whose outer races roll on the flexspline's
@@ -156,6 +172,8 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
 //   shoulder_diameter = diameter of the spacer ring [mm], between axle_diameter and roller_diameter; undef: axle_diameter + (roller_diameter - axle_diameter) / 4 (inside a bearing's inner race). Default: undef
 //   boss_diameter = diameter of the plate around each axle [mm], > axle_diameter and <= roller_diameter; undef: (axle_diameter + roller_diameter) / 2. Default: undef
 //   hex = undef, or the size across flats of a hexagon socket [mm] used instead of the bore (give bore = 0), e.g. for a hex key as a hand crank. Default: undef
+//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] as in hd_wave_generator_cam(), in a boss round the bore on the plate's peg side (axle = "peg"); screw_z from the plate's top face. Default: undef
+//   clamp_boss = [diameter, height] of that boss [mm], clear of the shoulder rings; needed with clamp. Default: undef
 // Example(3D): Four 608 bearings (8 x 22 x 7 mm) at +-30 degrees about the major axis.
 //   cs = [for (a = [30, -30, 150, 210]) 40 * [cos(a), sin(a)]];
 //   hd_wave_generator_rollers(cs, roller_diameter = 22, roller_width = 7, axle_diameter = 8,
@@ -235,7 +253,7 @@ module hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_di
 // Topics: Harmonic Drive, Wave Generator
 // See Also: hd_wave_generator_disk_layers(), hd_wave_generator_rollers(), hd_wave_generator_cam()
 // Usage:
-//   hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diameter, bore, [bore_flat=], [gap=], [collar=], [hex=]);
+//   hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diameter, bore, [bore_flat=], [gap=], [collar=], [hex=], [clamp=], [clamp_pocket=]);
 //   hd_wave_generator_disks(centers, disk_diameter=, disk_width=, bore=, [bore_flat=], ...);   // journal from the default
 // Description:
 //   A dual-disk wave generator pushes the flexspline out with two disks
@@ -267,6 +285,8 @@ module hd_wave_generator_rollers(centers, roller_diameter, roller_width, axle_di
 //   gap = axial gap between the two bearings, filled by the spacer collar [mm], >= 0. Default: 1
 //   collar = radial height of the spacer above the journals [mm], >= 0; undef: (disk_diameter - journal_diameter) / 10, inside a bearing's inner race. Default: undef
 //   hex = undef, or the size across flats of a hexagon socket [mm] used instead of the bore (give bore = 0). Default: undef
+//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] as in hd_wave_generator_cam(), its nut slot open at z = 0 (the journals are under the bearings): the hole runs from the D-flat through the slot and a wall as thick as the slot's inner one into a key pocket open at z = 0. Default: undef
+//   clamp_pocket = [end, width] of that key pocket [mm] (end: its outer end's distance from the axis); needed with clamp. Default: undef
 // Example(3D): Two 6806 bearings (30 x 42 x 7 mm) on journals offset by 1 mm.
 //   hd_wave_generator_disks([[1, 0], [-1, 0]], disk_diameter = 42, disk_width = 7,
 //                        journal_diameter = 30, bore = 8, bore_flat = 3.5, $fn = 96);
