@@ -205,3 +205,16 @@ def test_a_cam_just_wide_enough_renders(tmp_path):
     emit(model, tmp_path / "o")
     render(tmp_path / "o" / "wave_generator.scad", tmp_path / "wg.stl")
     assert solid(trimesh.load(tmp_path / "wg.stl")).genus() == 3
+
+
+@pytest.mark.skipif(__import__("shutil").which("prusa-slicer") is None, reason="prusa-slicer is not installed")
+def test_the_clamped_part_slices_without_a_warning(clamped, tmp_path):
+    """PrusaSlicer with profiles/rigid.ini, as `make slice` does (scripts/slice.sh fails on a warning):
+    the square hole's roof is a short bridge, the slot and the pocket open upwards or onto the bed."""
+    import subprocess
+    kind, model, mesh, bare = clamped
+    stl, out = tmp_path / "wg.stl", tmp_path / "wg.gcode"
+    mesh.export(stl)
+    proc = subprocess.run(["bash", str(ROOT / "scripts" / "slice.sh"), str(stl), str(out),
+                           str(ROOT / "profiles" / "rigid.ini")], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0 and out.is_file(), proc.stdout + proc.stderr
