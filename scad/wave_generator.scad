@@ -651,8 +651,9 @@ function _hd_wg_clamp_block(O, B, z0, z1, zc, a, n, s0, s1, base=0, bottom=true,
             [top], bottom ? [rev(bot)] : [],
             [ix(rR(1))],                                           // the slot's floor, facing up
             [inner(2), outer(2)], [rev(inner(3)), rev(outer(3))],  // the hole's floor and roof
-            [for (k = [0, 1, 3]) each _hd_wall(off[oR(k)], off[oR(k + 1)], nO)],
-            [for (k = [0, 1, 3]) each _hd_wall(off[bR(k)], off[bR(k + 1)], nB, hole=true)],
+            // O2 and B2 in one band from z0 to the hole (no face meets them at the slot's floor)
+            _hd_wall(off[oR(0)], off[oR(2)], nO), _hd_wall(off[oR(3)], off[oR(4)], nO),
+            _hd_wall(off[bR(0)], off[bR(2)], nB, hole=true), _hd_wall(off[bR(3)], off[bR(4)], nB, hole=true),
             [for (k = [1, 3]) each _hd_wall(off[rR(k)], off[rR(k + 1)], 8, hole=true)],
             _hd_wg_wall_idx(cl(2), cl(3))))
     [rings, faces];
@@ -752,11 +753,16 @@ module _hd_wg_disk_clamp(layers, B, clamp, pocket) {
     holes_at = function(i, h) h == 0 ? [[seq(hB(i), nB), _hd_extreme(B2, [-1, 0]), r0[0]], [seq(hR(i), 8), 4, r0[1]],
                                         [seq(hP(i), 6), 2, r0[2]]]
                                : [[seq(hB(i), nB), _hd_extreme(B2, [-1, 0]), rt[0]]];
-    walls = [for (s = [0:nlev - 2]) let(i = s, j = s + 1, h = hs[s], nO = len(loops[lay[s]])) each concat(
-        _hd_wall(oA(i), oB(j), nO),
-        h == 1 ? _hd_wg_hole_wall_idx(H(i), H(j)) : _hd_wall(hB(i), hB(j), nB, hole=true),
-        h == 0 || h == 2 ? _hd_wall(hR(i), hR(j), 8, hole=true) : [],
-        h == 0 ? _hd_wall(hP(i), hP(j), 6, hole=true) : [])];
+    // walls: each layer's loop in one band, each hole phase's loops in one band (no face meets
+    // them at the levels between, so those rings' points stay unused and no wall is cut there)
+    at = function(z) [for (i = [0:nlev - 1]) if (abs(lv[i] - z) < 1e-9) i][0];
+    ph = [[0, zA], [zA, zB], [zB, zN], [zN, top_z]];
+    walls = concat(
+        [for (k = [0:nl - 1]) each _hd_wall(oA(at(layers[k][1])), oB(at(layers[k][2])), len(loops[k]))],
+        [for (h = [0:3]) let(i = at(ph[h][0]), j = at(ph[h][1])) each concat(
+            h == 1 ? _hd_wg_hole_wall_idx(H(i), H(j)) : _hd_wall(hB(i), hB(j), nB, hole=true),
+            h == 0 || h == 2 ? _hd_wall(hR(i), hR(j), 8, hole=true) : [],
+            h == 0 ? _hd_wall(hP(i), hP(j), 6, hole=true) : [])]);
     inner = function(i) concat([hR(i) + 7, hR(i) + 6], [for (j = _hd_wg_run(iBp, iBm, -1, nB)) hB(i) + j]);
     middle = function(i) [hR(i) + 2, hP(i) + 5, hP(i) + 4, hR(i) + 3];
     steps = [for (i = [1:nlev - 2]) each
