@@ -323,12 +323,14 @@ module hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diame
     nc = _hd_frag(jd / 2 + cl);
     ca = _hd_circle_pts(jd / 2 + cl, nc, centers[0]);
     cb = _hd_circle_pts(jd / 2 + cl, nc, centers[1]);
-    lens = _hd_by_angle(concat([for (p = ca) if (_hd_in_ngon(p, centers[1], jd / 2 + cl, nc)) p],
-                               [for (p = cb) if (_hd_in_ngon(p, centers[0], jd / 2 + cl, nc)) p], _hd_crossings(ca, cb)));
+    lens = _hd_wg_lens(ca, cb, centers[0], centers[1], jd / 2 + cl, nc);
     // one polyhedron of the stacked cross-sections (no CGAL union): journal 0, the spacer,
     // journal 1; each loop holds the points where it crosses its neighbours
-    x0 = _hd_crossings_at(j0, gap > 0 ? lens : j1);   // [edge of j0, t, edge of the other, u, point]
-    x1 = gap > 0 ? _hd_crossings_at(lens, j1) : [];
+    x0 = gap > 0   // [edge of j0, t, edge of the other, u, point]
+         ? _hd_wg_crossings_at(j0, lens, [for (p = j0) _hd_in_ngon(p, centers[0], jd / 2 + cl, nc)
+                                                       && _hd_in_ngon(p, centers[1], jd / 2 + cl, nc)])
+         : _hd_wg_crossings_at(j0, j1, [for (p = j0) _hd_in_ngon(p, centers[1], jd / 2, n)]);
+    x1 = gap > 0 ? _hd_wg_crossings_at(lens, j1, [for (p = lens) _hd_in_ngon(p, centers[1], jd / 2, n)]) : [];
     first = _hd_insert(j0, [for (x = x0) [x[0], x[1], x[4]]]);
     last = _hd_insert(j1, [for (x = gap > 0 ? x1 : x0) [x[2], x[3], x[4]]]);
     layers = concat([[first, 0, lay[0][1]]],
@@ -546,6 +548,49 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
                                  _hd_wall(off[0], off[1], nO), _hd_wall(off[2], off[clamped ? nr0 + 1 : 3], nB, hole=true),
                                  pegs, blk[1]));
 }
+
+// The lens where two convex loops a and b (the circle(r) n-gons about ca and cb) overlap, their 2D
+// intersection(): a's run of points inside b, the crossing where a leaves b, b's run inside a and
+// the crossing where b leaves a.  Each run is found by a closed-form inside test (_hd_in_ngon), the
+// two crossings on the edges where the runs end, so no sort is needed; _hd_by_angle() of all the
+// candidates, as generic as slow, where the loops do not cross twice (one inside the other).
+function _hd_wg_lens(a, b, ca, cb, r, n) =
+    let(ia = [for (p = a) _hd_in_ngon(p, cb, r, n)], ib = [for (p = b) _hd_in_ngon(p, ca, r, n)],
+        ra = _hd_wg_run_of(ia), rb = _hd_wg_run_of(ib))
+    is_undef(ra) || is_undef(rb)
+    ? _hd_by_angle(concat([for (i = [0:len(a) - 1]) if (ia[i]) a[i]], [for (i = [0:len(b) - 1]) if (ib[i]) b[i]],
+                          _hd_crossings(a, b)))
+    : let(na = len(a), nb = len(b),
+          // a enters b on its edge ra[0] - 1 where b leaves a (its edge rb[1]), and the other way round
+          x1 = _hd_wg_xing(a[(ra[0] + na - 1) % na], a[ra[0]], b[rb[1]], b[(rb[1] + 1) % nb]),
+          x2 = _hd_wg_xing(a[ra[1]], a[(ra[1] + 1) % na], b[(rb[0] + nb - 1) % nb], b[rb[0]]))
+      _hd_dedup(concat([x1], [for (i = _hd_wg_run(ra[0], ra[1], 1, na)) a[i]], [x2],
+                       [for (i = _hd_wg_run(rb[0], rb[1], 1, nb)) b[i]]));
+
+// [first, last] index of the one cyclic run of true in a list of booleans, or undef (none, all,
+// or more than one run).
+function _hd_wg_run_of(f) =
+    let(n = len(f), st = [for (i = [0:n - 1]) if (f[i] && !f[(i + n - 1) % n]) i],
+        en = [for (i = [0:n - 1]) if (f[i] && !f[(i + 1) % n]) i])
+    len(st) == 1 && len(en) == 1 ? [st[0], en[0]] : undef;
+
+// Where segment p-q crosses the line through r-s.
+function _hd_wg_xing(p, q, r, s) = let(e = q - p, f = s - r) p + _hd_cross(r - p, f) / _hd_cross(e, f) * e;
+
+// _hd_crossings_at(a, b) for a loop a whose points' insideness in b is known (ins): only the edges
+// of a where it changes can cross b, so only those are tried (each against the edges of b over its
+// polar angles).  The generic search where the count does not come out as the changes.
+function _hd_wg_crossings_at(a, b, ins) =
+    let(n = len(a), m = len(b), wb = _hd_unwrap(b),
+        edges = [for (i = [0:n - 1]) if (ins[i] != ins[(i + 1) % n]) i],
+        hits = [for (i = edges)
+                    let(p = a[i], e = a[(i + 1) % n] - p, j0 = _hd_edge_at(b, _hd_ang(p), wb),
+                        j1 = _hd_edge_at(b, _hd_ang(a[(i + 1) % n]), wb), span = (j1 - j0 + m) % m)
+                    for (k = [0:span]) let(j = (j0 + k) % m, q = b[j], f = b[(j + 1) % m] - q, den = _hd_cross(e, f))
+                        if (abs(den) > 1e-12)
+                            let(t = _hd_cross(q - p, f) / den, u = _hd_cross(q - p, e) / den)
+                            if (t >= 0 && t < 1 && u >= 0 && u < 1) [i, t, j, u, p + t * e]])
+    len(hits) == len(edges) ? hits : _hd_crossings_at(a, b);
 
 // Is q inside (or on) the regular n-gon of circumradius r about c drawn as circle(r) (vertex 0
 // at angle 0)?  Inside iff its distance along the normal of the edge of its own sector is at
