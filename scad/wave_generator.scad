@@ -343,7 +343,8 @@ module hd_wave_generator_disks(centers, disk_diameter, disk_width, journal_diame
         ml = _hd_merge_layers(layers);
         B = _hd_bore_loop(bore, bore_flat, hex);
         ok3 = _hd_wg_check_disk_clamp(clamp, clamp_pocket, ml, B, who);
-        _hd_wg_disk_clamp(ml, B, clamp, clamp_pocket);
+        _hd_wg_disk_clamp(ml, B, clamp, clamp_pocket,
+                          gap > 0 ? [[for (x = x0) x[4]], [for (x = x1) x[4]]] : [[for (x = x0) x[4]]]);
     }
     for (i = [0:1]) %translate([centers[i][0], centers[i][1], lay[i][0]])
         linear_extrude(height = disk_width)
@@ -753,7 +754,7 @@ function _hd_wg_hole_wall_idx(lo, hi) =
 // hd_wave_generator_disks() builds them); B: the input hole; clamp = [hole, nut_flats, nut_width,
 // nut_offset, screw_z]; pocket = [p1, width]: the key pocket from the slot's outer wall
 // (nut_offset + nut_width + wall, wall = p0 - s1 = the slot's inner wall, nut_offset - reach) to p1.
-module _hd_wg_disk_clamp(layers, B, clamp, pocket) {
+module _hd_wg_disk_clamp(layers, B, clamp, pocket, xs=undef) {
     a = clamp[0] / 2; n = clamp[1] / 2; s0 = clamp[3]; s1 = s0 + clamp[2]; zc = clamp[4];
     bx = max([for (p = B) p[0]]);
     p0 = s1 + (s0 - bx); p1 = pocket[0]; q = pocket[1] / 2;
@@ -815,8 +816,10 @@ module _hd_wg_disk_clamp(layers, B, clamp, pocket) {
         : lv[i] == zB ? [rev(inner(i)), rev(middle(i)), rev(seq(hP(i), 6))]
         : lv[i] == zN ? [rev(seq(hR(i), 8))]
         : below[i] == above[i] ? []
-        : concat(_hd_outside_faces(loops[below[i]], oB(i), loops[above[i]], oA(i)),
-                 [for (f = _hd_outside_faces(loops[above[i]], oA(i), loops[below[i]], oB(i))) rev(f)])];
+        : !is_undef(xs) && len(xs[below[i]]) == 2
+          ? _hd_wg_step(loops[below[i]], oB(i), loops[above[i]], oA(i), xs[below[i]])
+          : concat(_hd_outside_faces(loops[below[i]], oB(i), loops[above[i]], oA(i)),
+                   [for (f = _hd_outside_faces(loops[above[i]], oA(i), loops[below[i]], oB(i))) rev(f)])];
     bottom = _hd_keyhole(seq(oA(0), len(loops[lay[0]])), holes_at(0, 0));
     top = _hd_keyhole(seq(oB(nlev - 1), len(loops[lay[nlev - 2]])), holes_at(nlev - 1, 3));
     _hd_polyhedron(rings, concat([rev(bottom), top], steps, walls));
@@ -848,3 +851,20 @@ function _hd_wg_check_disk_clamp(clamp, pocket, layers, B, who) =
     assert(inside([s1, n], zs[2]) && inside([s1, -n], zs[2]) && inside([pocket[0], q], zs[1]) && inside([pocket[0], -q], zs[1]),
            str(who, ": the nut's slot and the key pocket must lie inside the hub's layers"))
     true;
+
+// The step faces between two star-shaped loops X (below, ring offset ox) and Y (above, oy) that
+// cross at exactly the two points c (held by both, as identical points): X's run outside Y closed
+// by Y's run inside X, facing up, and Y's run outside X closed by X's run inside Y, facing down.
+// _hd_outside_faces() for this case, by index arithmetic: one radius lookup decides the runs.
+function _hd_wg_step(X, ox, Y, oy, c) =
+    let(nx = len(X), ny = len(Y),
+        ix = [for (q = c) _hd_wg_index_of(X, q)], iy = [for (q = c) _hd_wg_index_of(Y, q)],
+        // X's run from c[0] to c[1] (counter-clockwise): outside Y?
+        m = (ix[0] + floor(((ix[1] - ix[0] + nx) % nx) / 2)) % nx,
+        out01 = norm(X[m]) > _hd_radius_at(Y, _hd_ang(X[m])),
+        a = out01 ? 0 : 1, b = 1 - a,                     // X is outside Y from c[a] to c[b]
+        up = concat([for (i = _hd_wg_run(ix[a], ix[b], 1, nx)) ox + i],
+                    [for (j = _hd_wg_run(iy[b], iy[a], -1, ny)) if (j != iy[b] && j != iy[a]) oy + j]),
+        dn = concat([for (j = _hd_wg_run(iy[b], iy[a], 1, ny)) oy + j],
+                    [for (i = _hd_wg_run(ix[a], ix[b], -1, nx)) if (i != ix[a] && i != ix[b]) ox + i]))
+    [up, [for (k = [len(dn) - 1:-1:0]) dn[k]]];
