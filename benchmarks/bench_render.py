@@ -8,7 +8,8 @@ boolean) adds. Target: every printable part <= 2x its floor. The gear set's part
 (the housing, motor mount, output hub, bearing spacer and the four fit coupons), then the wave
 generator of each of the five types (``--set wave_generator.type=...`` alone; the dual-disk on a 21 mm
 tooth ring, the width examples/demo.toml's "auto" gives it) and the hand crank's input base (the motor mount with
-``wave_generator.shaft = "hex"``), each type or variant the gear set does not already have. Then a clean ``make -j2 stl`` of the gear set, and with
+``wave_generator.shaft = "hex"``), each type or variant the gear set does not already have, and so for examples/paper.toml's wave
+generators (``--wave-also``). Then a clean ``make -j2 stl`` of the gear set, and with
 ``--against DIR`` (another checkout with its own .venv, e.g. an older commit) the same make
 there, in the same run, for the speed-up.
 
@@ -122,6 +123,8 @@ def main() -> int:
     ap.add_argument("--no-make", action="store_true", help="skip the whole-make timing")
     ap.add_argument("--parts", help="comma-separated part names to time (default: every part); e.g. the kit's: "
                     + ",".join(KIT_PARTS))
+    ap.add_argument("--wave-also", nargs="*", default=[str(ROOT / "examples" / "paper.toml")],
+                    help="other gear sets whose wave generators (all five types) to time too")
     ap.add_argument("--against", help="another checkout (with its .venv) whose clean make to time in the same run")
     args = ap.parse_args()
     openscad = shutil.which(os.environ.get("OPENSCAD", "openscad"))  # the one make uses
@@ -150,6 +153,13 @@ def main() -> int:
     if configured["wave_generator.shaft"] != "hex" and "motor_mount" in chosen:   # the motor mount becomes the hand crank's input base
         oks += part_rows(openscad, args.config, ["wave_generator.shaft=hex"], ("motor_mount",), args.runs,
                          " (hex: input base)")
+    for also in args.wave_also:
+        if Path(also).resolve() == Path(args.config).resolve():
+            continue
+        print(f"  wave generators of {also} (every type; clamped on the motor shaft):")
+        for kind in WAVE_TYPES:
+            oks += part_rows(openscad, also, [f"wave_generator.type={kind}"], ("wave_generator",), args.runs,
+                             f" ({Path(also).stem}, {kind})")
     print(f"  printable parts within {TARGET_RATIO:g}x of their floor: {sum(oks)} of {len(oks)}")
     if not args.no_make:
         dt, ok, err = clean_make(ROOT, args.config)

@@ -47,9 +47,12 @@ STEPS = (
     Step("wave generator", ("wave_generator", "bearings"), ("bearings",), alone=True, cut=False),
     Step("flexspline", ("flexspline",), ("flexspline",)),
     Step("spacer and grease", ("spacer",), ("spacer",)),
-    Step("wave generator in", ("wave_generator", "bearings"), ("wave_generator", "bearings")),
     Step("circular spline", ("circular_spline",), ("circular_spline",), cut=False),
-    Step("motor mount", ("motor_mount", "motor"), ("motor_mount", "motor"), cut=False),
+    # clamped on the motor's shaft on the bench, then all three go in together
+    Step("wave generator on the motor", ("motor_mount", "motor", "wave_generator", "bearings"),
+         ("wave_generator", "bearings", "motor"), alone=True, cut=False),
+    Step("motor mount", ("motor_mount", "motor", "wave_generator", "bearings"),
+         ("motor_mount", "motor", "wave_generator", "bearings")),
     Step("turn", ("output_marker",), ("output_hub", "output_marker"), cut=False),
 )
 assert all(p in PARTS for s in STEPS for p in s.fitted + s.lit)

@@ -233,7 +233,7 @@ def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts) -> tuple[
     near the axis.
     """
     L, W = cup.length, gs["flexspline.width"]
-    wg, bottom = wp.hardware.placement(wp, L, W)
+    wg, bottom = wp.hardware.placement(gs, wp, L, W)
     return {
         "flexspline": Placement3D(False, 0.0),
         "circular_spline": Placement3D(False, L),
@@ -264,7 +264,10 @@ def build_model(gs: GearSet, command: str = "") -> GearModel:
     wp = design.wave_parts
     screw = SCREWS[gs.printing["screw"]]
     places, bottom = part_placements(gs, cup, wp)
-    kit = kit_dims(gs, cup, wp, bottom - cup.hub_thickness)
+    # a clamped wave generator (every type on a motor shaft) keeps a running gap above the spacer,
+    # which then only catches it should the set screw slip; a hand crank's rests on it
+    from .kit import RUN_GAP
+    kit = kit_dims(gs, cup, wp, bottom - cup.hub_thickness - (RUN_GAP if wp.input.kind != "hex" else 0.0))
     warnings = design.warnings(cup, kit, cs.root_radius + rim)
     space = emitted_space(design) if design.conjugate else None
     from . import __version__

@@ -344,8 +344,17 @@ def thinnest_wall(mesh, model, part) -> tuple[float, str]:
     angles = [0.37, 90.37]
     if part == "wave_generator" and len(model.wave_parts.centers):
         angles += [math.degrees(math.atan2(c[1], c[0])) for c in model.wave_parts.centers]
+    # The set-screw clamp near the axis (its hole meets the nut's slot at a corner, which a section
+    # plane at an angle cuts into slivers that are no wall) is left to the horizontal sections above
+    # and to tests/test_wave_clamp.py.
+    cl = model.housing.clamp if part == "wave_generator" else None
     for phi in angles:
         sec = polygons(man.rotate((0, 0, -phi)).rotate((90, 0, 0)).slice(0.0))
+        if cl is not None:
+            from shapely.geometry import box as _box
+            r = max(cl.nut_offset + cl.nut_width + 3 * model.gear_set["printing.nozzle"] + 0.5,
+                    0.5 * cl.boss[0] if cl.boss else 0.0)
+            sec = sec.difference(_box(-r, -1e3, r, 1e3))
         w = line_walls(sec)
         if w < best:
             best, where = w, f"axial section at {phi:.1f} deg"
@@ -493,7 +502,9 @@ def test_bill_of_materials():
     kinds = {r["item"]: r for r in rows}
     assert kinds["ball bearing 608"]["qty"] == 4
     # the housing kit (tests/test_kit.py): the hub screws reach through the output hub's journal
-    assert kinds["socket head cap screw M3 x 25"]["qty"] == 6 and kinds["hex nut M3"]["qty"] == 6
+    # and the hub nuts, one more for the wave generator's clamp, and its set screw
+    assert kinds["socket head cap screw M3 x 25"]["qty"] == 6 and kinds["hex nut M3"]["qty"] == 6 + 1
+    assert kinds["set screw M3 x 5"]["qty"] == 1
     # the gear set's parts, the kit's 4 parts and 4 fit coupons, each with its STL in print/
     assert sum(r["kind"] == "print" for r in rows) == len(PRINTED) + 4 + 4
     assert all(r["file"] == part_file(Path(r["file"]).stem, "stl") and r["file"].startswith("print/")
@@ -504,6 +515,7 @@ def test_bill_of_materials():
     rows = bom(build_model(demo("two-roller", "wave_generator.shaft=hex")))
     items = {r["item"]: r["qty"] for r in rows}
     assert items["ball bearing 608"] == 2 and "hex key 5 mm" in items
+    assert items["hex nut M3"] == 6 and not any(i.startswith("set screw") for i in items)   # the crank: no clamp
 
 
 @needs_openscad

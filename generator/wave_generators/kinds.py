@@ -109,7 +109,7 @@ class HardwareKind:
         """The least tooth ring width the parts need, before they are built at that width [mm]."""
         return 0.0
 
-    def placement(self, wp: WaveGeneratorParts, L: float, W: float):
+    def placement(self, gs, wp: WaveGeneratorParts, L: float, W: float):
         """(Placement3D, bottom): how the printed part sits in the assembly for a tooth ring from
         z = L to L + W, and its lowest point near the axis (where the spacer ends) [mm]."""
         raise NotImplementedError  # pragma: no cover - abstract
@@ -166,7 +166,7 @@ class Cam(HardwareKind):
     def height(self, wp):
         return wp.width
 
-    def placement(self, wp, L, W):
+    def placement(self, gs, wp, L, W):
         from ..model import Placement3D
         return Placement3D(False, L), L
 
@@ -240,11 +240,14 @@ class Rollers(HardwareKind):
     def span(self, wp):
         return wp.width
 
-    def placement(self, wp, L, W):
-        # Turned over (pegs down), the bearings' mid-plane on the tooth ring's.
+    def placement(self, gs, wp, L, W):
+        # Turned over (pegs down), the bearings' mid-plane on the tooth ring's; the set-screw
+        # clamp's boss hangs below the plate.
+        from ..kit import clamp_dims
         from ..model import Placement3D
         top = L + 0.5 * W + wp.plate + wp.shoulder + 0.5 * wp.width   # the plate's top face, turned over
-        return Placement3D(True, top), top - wp.plate
+        cl = clamp_dims(gs, wp)
+        return Placement3D(True, top), top - wp.plate - (cl.boss[1] if cl else 0.0)
 
     def bom_rows(self, wp):
         b = wp.bearing
@@ -317,7 +320,7 @@ class Disks(HardwareKind):
     def span(self, wp):
         return self.height(wp)
 
-    def placement(self, wp, L, W):
+    def placement(self, gs, wp, L, W):
         # Centred on the tooth ring (the design refuses bearings wider than the ring).
         from ..model import Placement3D
         z0 = L + 0.5 * W - 0.5 * self.height(wp)
