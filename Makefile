@@ -144,8 +144,7 @@ $(OUT)/gcode/%.gcode: $(PD)/%.stl profiles/rigid.ini profiles/flexspline.ini | t
 png: $(PNGS)
 $(OUT)/%.png: $(OUT)/%.scad $(NEEDS) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
-	@$(USE_PARAMS); scripts/render.sh "xvfb-run -a $(OPENSCAD)" $< $@ "$$@" --imgsize=1200,900 --viewall --autocenter --colorscheme=Tomorrow \
-	  -D '$$vpr=undef' -D '$$vpt=undef' -D '$$vpd=undef'   # --viewall frames the part (the files' $$vp* are for the GUI)
+	@$(USE_PARAMS); scripts/render.sh "xvfb-run -a $(OPENSCAD)" $< $@ "$$@" --imgsize=1200,900 --viewall --autocenter --colorscheme=Tomorrow
 
 # The assembly turning a full revolution (an animated GIF) and an exploded view of the parts.
 gif: $(AD)/assembly.gif $(AD)/exploded.png

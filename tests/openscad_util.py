@@ -31,11 +31,6 @@ def run(scad: Path, out: Path, *defines: str, timeout: float = 180) -> tuple[int
         cmd += ["-D", d]
     if Path(out).suffix == ".stl":
         cmd += ["--export-format", "binstl"]
-    if Path(out).suffix in (".csg", ".png"):
-        # OpenSCAD 2021.01 counts these exports as previews, where the generated files set the
-        # GUI's view ($vp*) and OpenSCAD warns that it overrides the export's camera; the Makefile's
-        # picture rule unsets them the same way.
-        cmd += ["-D", "$vpr=undef", "-D", "$vpt=undef", "-D", "$vpd=undef"]
     t0 = time.perf_counter()
     proc = subprocess.run(cmd + ["-o", str(out), str(scad)], cwd=Path(scad).parent, capture_output=True,
                           text=True, timeout=timeout)

@@ -2,7 +2,8 @@
 description (a comment line of its own right above it) and, for a number, a slider range
 `// [min:step:max]` with the default on the slider's grid and inside the range (a slider moves
 a default that is off its grid as soon as it is touched); every file sets $vpr, $vpt and $vpd
-so that it opens with the whole part in view. Checked on the files of both example gear sets
+so that it opens with the whole part in view in OpenSCAD's window, and only there: an export
+on the command line keeps its own camera and warns of nothing. Checked on the files of both example gear sets
 and of a few --set variants (every wave generator kind, the hex input)."""
 
 from __future__ import annotations
@@ -85,8 +86,33 @@ def test_every_file_opens_with_the_part_in_view(files):
         if fname == DATA_FILE:
             continue   # numbers only, no part
         hidden = text.split("/* [Hidden] */", 1)[1]
+        assert "\ngui_view = $preview && !($vpd == 500 && $vpr == [0, 0, 0] && $vpt == [0, 0, 0]);\n" in hidden, fname
         for v in ("$vpr", "$vpt", "$vpd"):
-            assert re.search(rf"^\{v} = \$preview \? ", hidden, re.M), f"{fname}: no {v} for the preview"
+            assert re.search(rf"^\{v} = gui_view \? ", hidden, re.M), f"{fname}: no {v} for the window"
+
+
+def test_the_view_is_the_windows_only(tmp_path):
+    """OpenSCAD starts a command-line run with $vpd = 500, $vpr = $vpt = [0, 0, 0] and its window with
+    its own camera (e.g. distance 140, rotation [55, 0, 25]): the file sets the view in the second
+    case only, so an export neither warns ("Viewall and autocenter disabled in favor of $vp*") nor
+    loses --viewall, while the window opens on the part."""
+    from generator.emit.scad import emit
+    from generator.layout import scad_file
+    from openscad_util import OPENSCAD, run
+    if OPENSCAD is None:
+        pytest.skip("openscad is not on PATH")
+    emit(build_model(load_config(ROOT / "examples" / "demo.toml")), tmp_path)
+    scad = tmp_path / scad_file("bearing_spacer")
+    scad.write_text(scad.read_text() + 'echo(str("view:", gui_view, ":", $vpr));\n')
+    code, text, _ = run(scad, tmp_path / "cli.csg")
+    assert code == 0 and "view:false:undef" in text and "WARNING" not in text, text
+    # The window's camera cannot be given on the command line (-D assigns after the file's own
+    # lines): evaluate the file's own test under the window's starting camera instead.
+    test = re.search(r"^gui_view = (.*);$", scad.read_text(), re.M).group(1)
+    window = tmp_path / "window.scad"
+    window.write_text(f"$vpd = 140; $vpr = [55, 0, 25]; $vpt = [0, 0, 0];\necho(str(\"view:\", {test}));\n")
+    code, text, _ = run(window, tmp_path / "window.csg")
+    assert code == 0 and "view:true" in text, text
 
 
 def test_the_checks_catch_a_missing_description_and_an_off_grid_default():

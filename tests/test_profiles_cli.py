@@ -193,11 +193,7 @@ def test_rendered_conjugate_parts(capsys, tmp_path, example, profile, angles):
     assert _cli(capsys, "scad", example, "--out", str(folder), "--set", f"flexspline.profile={profile}",
                 "--set", "circular_spline.profile=conjugate")[0] == 0
     assert "space_profile = hd_circ_space" in (folder / scad_file("circular_spline")).read_text()
-    # main's generated files set $vpr/$vpt/$vpd, and OpenSCAD 2021.01 warns about them on every CSG
-    # export ("Viewall and autocenter disabled in favor of $vp*", also for involute gear sets on
-    # main): that line only is not counted here.
-    bad = {k: [ln for ln in v if "Viewall and autocenter disabled" not in ln]
-           for k, v in evaluate_all(folder, tmp_path).items()}
+    bad = evaluate_all(folder, tmp_path)
     assert {k: v for k, v in bad.items() if v} == {}
     gs, d, hole_py = _emitted_pair(example, profile)
     render(folder / scad_file("circular_spline"), tmp_path / "cs.svg", "profile_2d=true")
