@@ -25,7 +25,8 @@ hub and diaphragm and says where the cup's axis and bolt holes are. The deformed
 assembly with it (tests/test_placements.py).
 
 Not placed (their fit is checked as numbers in generator/kit.py and on the meshes in
-tests/test_kit.py): screws, nuts, heat-set inserts (every screw's length against its stack and
+tests/test_kit.py, and the wave generator's clamp on its mesh in tests/test_wave_clamp.py):
+screws, the clamp's set screw, nuts, heat-set inserts (every screw's length against its stack and
 its hole's room), grease, and the hand crank's hex key.
 
 The hardware models are closed triangle meshes made here (numpy, binary STL, the same bytes on

@@ -38,17 +38,24 @@ def _circles(centers, radii) -> tuple[np.ndarray, np.ndarray]:
     return (c - r).min(axis=0), (c + r).max(axis=0)
 
 
-def wave_generator_size(wp) -> tuple[float, float, float]:
+def wave_generator_size(wp, clamp=None) -> tuple[float, float, float]:
     """The wave generator as printed: the roller carrier's plate is the hull of its hub and the pegs'
-    bosses ((axle + roller) / 2 across, scad/wave_generator.scad); the dual-disk hub is its two
-    journals (``axle`` across) on the disks' centres; a cam is its profile."""
+    bosses ((axle + roller) / 2 across, scad/wave_generator.scad), with the set-screw clamp's boss
+    (``clamp.boss`` = [diameter, height] on the plate; generator.kit.clamp_dims) standing among the
+    pegs; the dual-disk hub is its two journals (``axle`` across) on the disks' centres; a cam is
+    its profile (the clamps of the cam and the dual-disk are inside them)."""
     if wp.kind == "cam":
         p = np.asarray(wp.profile, float)
         return _box(p.min(axis=0), p.max(axis=0), wp.height)
     if wp.kind == "rollers":
         boss = 0.5 * (wp.axle + 2 * wp.radius)
         centers = np.vstack([wp.centers, [[0.0, 0.0]]])
-        return _box(*_circles(centers, [0.5 * boss] * len(wp.centers) + [0.5 * wp.hub_diameter]), wp.height)
+        radii = [0.5 * boss] * len(wp.centers) + [0.5 * wp.hub_diameter]
+        height = wp.height
+        if clamp is not None and clamp.boss is not None:
+            centers, radii = np.vstack([centers, [[0.0, 0.0]]]), radii + [0.5 * clamp.boss[0]]
+            height = max(height, wp.plate + clamp.boss[1])
+        return _box(*_circles(centers, radii), height)
     lo, hi = _circles(wp.centers, 0.5 * wp.axle)
     if wp.gap > 0:   # the collar between the disks: the lens where two circles of axle / 2 + collar overlap
         collar = (2 * wp.radius - wp.axle) / 10
@@ -120,6 +127,7 @@ def print_sizes(model) -> dict[str, tuple[float, float, float]]:
       spline + the grip on the housing tube);
     * the wave generator and the coupons: :func:`wave_generator_size`, :func:`coupon_sizes`.
     """
+    from .kit import clamp_dims   # generator.kit imports the model; here only when sizes are asked for
     gs = model.gear_set
     cup, kit, hk = model.cup, model.kit, model.housing
     W = gs["flexspline.width"]
@@ -128,7 +136,7 @@ def print_sizes(model) -> dict[str, tuple[float, float, float]]:
     out = {
         "flexspline": (d_tip, d_tip, cup.length + W),
         "circular_spline": (d_cs, d_cs, W),
-        "wave_generator": wave_generator_size(model.wave_parts),
+        "wave_generator": wave_generator_size(model.wave_parts, clamp_dims(gs, model.wave_parts)),
         "spacer": (kit.spacer_outside, kit.spacer_outside, kit.spacer_length),
         "housing": (hk.outside, hk.outside, hk.z_tube_top - hk.z_web),
         "motor_mount": (hk.skirt_outside, hk.skirt_outside, hk.plate + (hk.plate_z - hk.z_cs_top) + hk.skirt_grip),

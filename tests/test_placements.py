@@ -206,10 +206,12 @@ def test_no_part_floats(drive, phase):
 CARRIES = [("output_bearing", "housing", 0.05), ("output_bearing", "output_hub", 0.05),
            ("bearing_spacer_top", "output_bearing", 1e-3), ("bearing_spacer_bottom", "output_bearing", 1e-3),
            ("bearing_spacer_bottom", "output_hub", 1e-3), ("flexspline", "output_hub", 1e-3),
-           ("spacer", "flexspline", 1e-3), ("wave_generator", "spacer", 1e-3),
+           ("spacer", "flexspline", 1e-3),
            ("circular_spline", "housing", 1e-3), ("motor_mount", "circular_spline", 1e-3),
            ("motor_mount", "housing", CS_FIT + 0.05), ("motor", "motor_mount", 1e-3), ("motor_shaft", "motor", 1e-3)]
 #: Turning parts and the standing parts beside them keep generator.kit's RUN_GAP (0.5 mm; 0.4 with the polygons).
+#: The wave generator, clamped on the motor shaft, runs that far above the spacer (a catch should
+#: the set screw slip); a hand crank's rests on the spacer instead (CARRIES then).
 RUNS = [("flexspline", "housing"), ("output_hub", "housing"), ("wave_generator", "motor_mount"),
         ("flexspline", "motor_mount"), ("bearing_spacer_top", "housing")]
 
@@ -225,15 +227,17 @@ def test_what_carries_what_touches_and_turning_parts_run_free(drive, phase):
 
     def gap(a, b):
         return rep.get((a, b), rep.get((b, a), (0.0, far)))[1]
+    clamped = wp.input.kind != "hex"
     pairs = list(CARRIES) + [(f"wave_generator_bearing_{i + 1}", q, 1e-3) for i in range(len(wp.centers))
                              for q in ("wave_generator", "flexspline")]
+    pairs += [] if clamped else [("wave_generator", "spacer", 1e-3)]
     for a, b, tol in pairs:
         assert gap(a, b) <= tol, (drive["kind"], phase, a, b, gap(a, b))
     if wp.kind == "cam":
         g = gap("wave_generator", "flexspline")
         print(f"\n{drive['kind']} at {phase:g} deg: cam {g:.4f} mm from the deformed wall (race_gap {wp.race_gap:g})")
         assert g == pytest.approx(wp.race_gap, abs=0.005)
-    for a, b in RUNS:
+    for a, b in RUNS + ([("wave_generator", "spacer")] if clamped else []):
         assert gap(a, b) >= 0.4, (drive["kind"], phase, a, b, gap(a, b))
 
 
@@ -311,8 +315,8 @@ def test_flexspline_bolts_line_up_with_the_output_hub(drive, phase):
 
 def test_placements_name_the_files_and_the_bill_of_materials(drive, capsys):
     """Every placed file is written (hardware) or rendered (print) in the output folder, every
-    item is one of the BOM's; the BOM's bought parts not placed are the screws, nuts, inserts
-    and grease (generator/placements.py says why); the CLI prints the same JSON."""
+    item is one of the BOM's; the BOM's bought parts not placed are the screws (the clamp's set
+    screw too), nuts, inserts and grease (generator/placements.py says why); the CLI prints the same JSON."""
     model, d = drive["model"], drive["dir"]
     rows = bom(model, d)
     items = {r["item"]: r for r in rows}
@@ -330,7 +334,8 @@ def test_placements_name_the_files_and_the_bill_of_materials(drive, capsys):
             qty = 1 if r["item"].startswith("stepper motor") else r["qty"]
             assert count[r["item"]] == qty * (2 if r["item"].startswith("stepper motor") else 1), r["item"]
         elif r["kind"] == "buy":
-            assert r["item"].startswith(("socket head cap screw", "hex nut", "heat-set insert", "grease", "hex key")), r
+            assert r["item"].startswith(("socket head cap screw", "set screw", "hex nut", "heat-set insert", "grease",
+                                         "hex key")), r
         else:
             assert r["item"].startswith("fit coupon"), r       # test prints, not part of the drive
     if drive["kind"] == "four-roller":
