@@ -372,13 +372,12 @@ def test_hardware_models_have_the_real_sizes(drive):
             assert v[:, 2].min() == pytest.approx(-SHAFT_LENGTH) and v[:, 2].max() == 0
 
 
+@pytest.mark.parametrize("drive", ["four-roller", "dual-disk"], indirect=True)
 def test_the_checks_see_a_misplaced_part(drive):
     """The same measures on three mistakes (four-roller and dual-disk only, to keep the time):
     the wave generator's bearings left at 0 deg while the cup is deformed for 30 deg push into its
     wall; the motor lifted 1 mm floats; the circular spline 0.5 mm off the axis runs into the
     housing's bore."""
-    if drive["kind"] not in ("four-roller", "dual-disk"):
-        pytest.skip("one roller and the disk type are enough to show the checks can fail")
     sol, _ = assembled(drive, 30.0)
     at0, _ = assembled(drive, 0.0)
     tol = _touch(drive["model"].gear_set)
