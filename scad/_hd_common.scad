@@ -142,25 +142,6 @@ function _hd_insert(l, hits) =
     : [for (i = [0:len(l) - 1])
           each concat([l[i]], [for (h = _hd_sort([for (h = hits) if (h[0] == i && h[1] > 1e-12) [h[1], h[2]]])) h[1]])];
 
-// Outline of the union of two convex loops a and b that both contain the origin (star-shaped
-// about it): the points of each outside the other and the crossings x, in polar-angle order.
-// pa, pb: the points to take from a and b (default: their vertices; give a loop with more
-// points on the same edges, e.g. crossings with a third loop, to keep those points).
-function _hd_union_loop(a, b, x=undef, pa=undef, pb=undef) =
-    let(wa = _hd_unwrap(a), wb = _hd_unwrap(b))
-    _hd_by_angle(concat([for (p = is_undef(pa) ? a : pa) if (norm(p) >= _hd_radius_at(b, _hd_ang(p), wb) - 1e-9) p],
-                        [for (p = is_undef(pb) ? b : pb) if (norm(p) >= _hd_radius_at(a, _hd_ang(p), wa) - 1e-9) p],
-                        is_undef(x) ? _hd_crossings(a, b) : x));
-
-// Outline of the intersection of two convex loops a and b that both contain the origin: the
-// points of each inside (or on) the other and the crossings, in polar-angle order; the 2D
-// intersection() of the two.
-function _hd_intersection_loop(a, b) =
-    let(wa = _hd_unwrap(a), wb = _hd_unwrap(b))
-    _hd_by_angle(concat([for (p = a) if (norm(p) <= _hd_radius_at(b, _hd_ang(p), wb) + 1e-9) p],
-                        [for (p = b) if (norm(p) <= _hd_radius_at(a, _hd_ang(p), wa) + 1e-9) p],
-                        _hd_crossings(a, b)));
-
 // Keep the part of a convex loop with x <= x0 (a D-flat): one Sutherland-Hodgman clip.
 function _hd_clip_x(l, x0) =
     let(n = len(l))
