@@ -62,28 +62,12 @@ IN_MAKE_TEST = ("housing.lip=5", "housing.seat_wall=10")
 #: Edits the sweep finds still breaking a fit, not yet refused or made consistent: none. (Strict: an
 #: edit listed here fails once it is fixed, until it is taken off.) The wave generator's and the
 #: spacer's own numbers are asserted against the flexspline's wall, the rollers, the hub bolts and
-#: the motor shaft, or are the gear set's (the input, the carrier plate in the axial stack).
-KNOWN_BROKEN: dict[str, str] = {
-    # found after the fasteners were placed (issue 17 item 5): a hole or pocket edited narrower than the
-    # placed screw, insert or nut that goes in it, with no assert yet naming that fastener
-    "flexspline.bolt_diameter=1": "the hub bolts (M3) no longer pass the cup's hub",
-    "circular_spline.bolt_diameter=1": "the circular spline's screws no longer pass its rim",
-    "motor_mount.bolt_diameter=1": "the circular spline's screws no longer pass the motor plate",
-    "motor_mount.motor_spot=4": "the motor screws' heads no longer fit their counterbores",
-    "housing.ledge_depth=4": "the circular spline's screws reach past the ledge's insert holes",
-    "housing.insert_diameter=2": "the ledge's inserts no longer fit their holes",
-    "output_hub.load_count=1": "the torque arm's screws and the load inserts are placed for four holes",
-    "output_hub.load_hole=1": "the load inserts no longer fit their holes",
-    "output_hub.load_depth=1": "the load inserts no longer fit their blind holes",
-    "output_hub.hub_hole=1": "the hub bolts no longer pass the output hub",
-    "knob.height=30": "a taller knob runs into the motor's back",
-    "knob.bore=4.7": "the knob's bore is narrower than the rear shaft",
-    "knob.bore_flat=1.85": "the knob's flat cuts into the rear shaft",
-    "kit_fits.kit_hub_bolt_count=5": "the hub bolts' placements follow the gear set, not kit_fits.scad",
-    "kit_fits.kit_hub_bolt_count=7": "the hub bolts' placements follow the gear set, not kit_fits.scad",
-    "kit_fits.kit_hub_bolt_circle=22": "the hub bolts' placements follow the gear set, not kit_fits.scad",
-    "kit_fits.kit_hub_bolt_circle=23": "the hub bolts' placements follow the gear set, not kit_fits.scad",
-}
+#: the motor shaft, or are the gear set's (the input, the carrier plate in the axial stack). Every hole
+#: or pocket a placed fastener goes in is asserted against it (the ISO 4762 screw's d and head, the
+#: heat-set insert's hole and length, the screw's reach below it), the knob against the rear shaft
+#: and the motor's back; the load pattern's count and circle and kit_fits.scad's hub bolts, which the
+#: placements take from the gear set, are not in the Customizer (not called safe to edit).
+KNOWN_BROKEN: dict[str, str] = {}
 
 
 def _model():
@@ -342,13 +326,15 @@ def test_check_evaluates_the_folders_part_files_and_names_a_broken_fit(tmp_path,
 #: clearance 0.05 mm wider and half as wide (not 0: a printed hole is a polygon inside its circle,
 #: $fa = 3 deg puts the seat's 120 sides 7 um inside it, so a line-to-line seat is a press fit of
 #: 1.8 mm^3 on the meshes, which designed_fits, from the nominal circles, does not model). The output
-#: bearing (kit_output_bearing) is a catalogue part: not swept.
+#: bearing (kit_output_bearing) is a catalogue part: not swept; nor the lines under DERIVED (the hub
+#: bolts: their screws, inserts and placements follow the gear set, so they are not called safe to edit).
 FIT_LINE = re.compile(r"^(kit_[a-z_]+) = (-?[0-9.]+);", re.M)
+DERIVED = "// Derived, do not edit here"
 
 
 def fits_edits(text: str) -> list[tuple[str, float]]:
     out = []
-    for name, value in FIT_LINE.findall(text):
+    for name, value in FIT_LINE.findall(text.partition(DERIVED)[0]):
         v = float(value)
         if name.endswith("_count"):
             vals = [v - 1, v + 1] if v > 1 else [v + 1, v + 2]
@@ -409,3 +395,68 @@ def test_a_shared_dimension_moves_both_parts_or_is_refused(kit, name, value):
     faults = assembly_faults_of(kit, {s: trimesh.load(f) for s, f in meshes.items()})
     print(f"\nkit_fits.{name} = {value:g}: {', '.join(stems)} rendered: {'; '.join(faults) or 'consistent'}")
     assert not faults, (name, value, faults)
+
+
+# --- the fasteners' asserts, measured at their limits -----------------------------------------------
+#: (part, parameter, the edit at the assert's limit, an edit past it into the fastener): the holes and
+#: pockets a placed screw, insert or shaft goes in, and the knob over the motor's back. At the limit the
+#: edit renders and the assembled kit is consistent on the meshes; past it the assert refuses it, and
+#: with the file's asserts turned into echoes the part renders and the meshes show what it guards.
+LIMITS = [
+    # the holes are polygons with their corners on the circle: at d itself their flats cut into the screw
+    ("flexspline", "bolt_diameter", 3.1, 3.0),        # the ISO 4762 M3 hub bolts' d (a 32-gon at $fs = 0.3)
+    ("flexspline", "bolt_diameter", 4.5, None),       # their 5.5 mm heads seat on the hub
+    ("circular_spline", "bolt_diameter", 3.1, 3.0),   # the M3 x 30 screws through the rim (24-gons)
+    ("motor_mount", "bolt_diameter", 3.1, 3.0),       # ... through the plate (24-gons)
+    ("motor_mount", "motor_spot", 5.6, 5.5),          # the NEMA 17's M3 x 8 heads (5.5 mm) in their counterbores
+    ("housing", "ledge_depth", 8.5, 7.5),             # the M3 x 30 screws reach 8 mm below the ledge's top
+    ("housing", "insert_diameter", 4.0, 3.9),         # the M3 heat-set inserts, 4 mm holes
+    ("output_hub", "load_hole", 4.0, 3.9),            # the load face's inserts
+    ("output_hub", "load_depth", 6.2, 5.5),           # the inserts are 5.7 mm long
+    ("output_hub", "hub_hole", 3.1, 3.0),             # the hub bolts through the journal
+    ("knob", "height", 10.0, 11.0),                   # 0.5 mm over the NEMA 17's back
+    ("knob", "bore", 5.01, 5.0),                      # the 5 mm rear shaft (a 79-gon at $fs = 0.2)
+    ("knob", "bore_flat", 2.0, 1.95),                 # its flat, 2 mm from the axis
+]
+
+
+def _render_edit(kit, stem, text, out, dependents=True):
+    """Part `stem` rendered with its file's text `text` (and the files that read it evaluated)."""
+    scad = kit["dir"] / scad_file(stem)
+    original = scad.read_text()
+    scad.write_text(text)
+    try:
+        code, log, _ = run(scad, out)
+        c, t = evaluate_dependents(kit["dir"], [stem]) if dependents else (0, "")
+    finally:
+        scad.write_text(original)
+    return max(code, c), log + t
+
+
+@pytest.mark.ranges
+@pytest.mark.render
+@pytest.mark.mesh
+@pytest.mark.parametrize("stem, name, ok, bad", LIMITS, ids=[f"{s}.{n}={o:g}" for s, n, o, _ in LIMITS])
+def test_a_fastener_assert_stops_where_the_meshes_meet(kit, stem, name, ok, bad):
+    """The edit at the limit consistent on the meshes; past it refused, and unchecked a fault on the meshes."""
+    import trimesh
+    original = (kit["dir"] / scad_file(stem)).read_text()
+    out = kit["dir"] / f"limit_{stem}.{name}={ok:g}.stl"
+    code, text = _render_edit(kit, stem, edited(original, name, ok), out)
+    assert refusal_line(code, text, f"{stem}.{name} = {ok:g}") is None and not problems(text), problems(text)
+    faults = assembly_faults(kit, stem, trimesh.load(out))
+    print(f"\n{stem}.{name} = {ok:g} (the limit): {'; '.join(faults) or 'consistent'}")
+    assert not faults, faults
+    if bad is None:
+        return
+    code, text = _render_edit(kit, stem, edited(original, name, bad), kit["dir"] / f"limit_{stem}.bad.csg")
+    first = refusal_line(code, text, f"{stem}.{name} = {bad:g}")
+    assert first is not None and f"{name} (" in first, first
+    # the same edit past every assert of the file (each turned into an echo): the meshes show the fault
+    unchecked = re.sub(r"\bassert\(", "echo(", edited(original, name, bad))
+    out = kit["dir"] / f"limit_{stem}.{name}={bad:g}.stl"
+    code, text = _render_edit(kit, stem, unchecked, out, dependents=False)
+    assert code == 0 and out.exists(), text[-1500:]
+    faults = assembly_faults(kit, stem, trimesh.load(out))
+    print(f"{stem}.{name} = {bad:g}, unchecked: {'; '.join(faults)}")
+    assert faults, (stem, name, bad)

@@ -63,6 +63,9 @@ SEAT_WALL = 2.4
 LIP = 2.0
 #: Depth of the ledge the circular spline sits on, and its 45 deg support cone below [mm].
 LEDGE = 9.0
+#: Room kept under the circular spline's screws' tips in the ledge's blind insert holes, so that a
+#: screw clamps with its head and never bottoms on the hole's floor [mm].
+LEDGE_TIP = 0.5
 #: Motor plate thickness; the room kept above the wave generator for the motor screws' heads [mm].
 PLATE = 5.0
 #: How far short of the NEMA 17's tapped holes' end (NEMA17 thread_depth, 4.5 mm) a motor screw
@@ -422,7 +425,7 @@ def kit_screws(model, screw, cup, b, plate, plate_z, z_cs_top, W, n_cs, insert, 
     # circular spline: motor plate + air + circular spline, into the ledge's inserts (at least 70 % of the
     # insert engaged, at most to 0.5 mm above the insert hole's floor)
     grip = (plate_z + plate) - (z_cs_top - W)
-    lo, hi = 0.7 * insert[1], LEDGE - 0.5     # a tapped hole: insert[1] is 1.5 d
+    lo, hi = 0.7 * insert[1], LEDGE - LEDGE_TIP     # a tapped hole: insert[1] is 1.5 d
     out.append(ScrewSpec(f"socket head cap screw {screw.name} x {pick(grip, lo, hi, 'circular spline stack')}",
                          n_cs, screw.name, pick(grip, lo, hi, ""), grip, (lo, hi),
                          "motor mount and circular spline onto the housing's inserts"))

@@ -20,13 +20,13 @@ from generator.foundation import layout
 from generator.foundation.fileio import OutputFolder
 from generator.kit.model import GearModel
 from generator.foundation.catalogue import SCREWS
-from generator.kit.housing import INSERT, MOTOR_TIP, NEMA17
+from generator.kit.housing import INSERT, LEDGE_TIP, MOTOR_TIP, NEMA17
 from generator.kit.parts.hardware import minor_diameter
 from generator.kit.parts.input import crank_dims, knob_dims
 from generator.kit.parts.measuring import measuring_dims
 from generator.kit.parts import RING_SET, Kind, guide_steps, part, parts, parts_for, swapped_files
 from generator.outputs.bom import bom_files
-from generator.outputs.part_placements import hardware_files
+from generator.outputs.part_placements import HOLE_SIDES, hardware_files
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = ROOT / "templates"
@@ -183,6 +183,7 @@ def render_files(model: GearModel) -> dict[str, str]:
            "wp": model.wave_parts, "cs": model.circular_spline, "hk": model.housing,
            "coupons": model.coupons, "guide_steps": guide_steps(model), "measuring": measuring_dims,
            "screws": SCREWS, "inserts": INSERT, "minor": minor_diameter, "nema17": NEMA17, "motor_tip": MOTOR_TIP,
+           "ledge_tip": LEDGE_TIP, "hole_sides": HOLE_SIDES,
            "knob": knob_dims, "crank": crank_dims}
     env = _env()
     out = {DATA_FILE: env.get_template("gear_set_points.scad.j2").render(**ctx, ring_part=False)}
