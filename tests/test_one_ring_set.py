@@ -251,6 +251,25 @@ def test_the_dual_disk_and_the_ring_render(tmp_path, five):
     render(out / "print" / "circular_spline.scad", tmp_path / "cs.dxf", "profile_2d=true")
 
 
+@pytest.mark.slow
+@pytest.mark.render
+@pytest.mark.skipif(shutil.which("openscad") is None, reason="openscad is not on PATH")
+def test_each_types_spacer_reads_its_own_wave_generator(tmp_path, five):
+    """A listed type's spacer asserts its length against that type's wave generator file (it read the
+    configured type's wave_generator.scad, so three of the five types' spacers stopped in OpenSCAD):
+    its ``use <...>`` names its own type's file, and OpenSCAD evaluates each swapped file without a word."""
+    from generator.outputs.scad import emit
+    from generator.outputs.scad_check import _first_problem, openscad_executable
+    out = tmp_path / "o"
+    emit(build_model(five), out)
+    exe = openscad_executable()
+    for t in TYPES:
+        spacer = out / "print" / f"{swapped_name('spacer', t)}.scad"
+        uses = re.findall(r"^use <([^>]+)>", spacer.read_text(), re.M)
+        assert f"{swapped_name('wave_generator', t)}.scad" in uses and "wave_generator.scad" not in uses, uses
+        assert _first_problem(exe, spacer, tmp_path) is None, t
+
+
 def test_a_type_whose_hardware_does_not_fit_is_named(capsys):
     """A given face width too narrow for a listed type's bearings: one line naming the list and the type."""
     code, out, err = run_cli(capsys, "check", str(FIVE), "--set", "flexspline.width=10")

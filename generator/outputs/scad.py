@@ -24,7 +24,8 @@ from generator.kit.housing import INSERT, LEDGE_TIP, MOTOR_TIP, NEMA17
 from generator.kit.parts.hardware import minor_diameter
 from generator.kit.parts.input import crank_dims, knob_dims
 from generator.kit.parts.measuring import measuring_dims
-from generator.kit.parts import RING_SET, Kind, guide_steps, part, parts, parts_for, swapped_files
+from generator.kit.parts import (RING_SET, SWAPPED, Kind, guide_steps, part, parts, parts_for, swapped_files,
+                                 swapped_name)
 from generator.outputs.bom import bom_files
 from generator.outputs.part_placements import HOLE_SIDES, hardware_files
 
@@ -196,12 +197,13 @@ def render_files(model: GearModel) -> dict[str, str]:
     # with its own type's data (gear_set_points_<type>.scad: its placement table and inner wall)
     for stem, (name, m) in swapped_files(model).items():
         rel = layout.scad_file(stem)
-        data = type_data_file(m.gear_set["wave_generator.type"])
+        t = m.gear_set["wave_generator.type"]
+        data = type_data_file(t)
         own = {**ctx, "m": m, "gs": m.gear_set, "wp": m.wave_parts, "hk": m.housing, "coupons": m.coupons,
                "data_file": data}
         if data not in out:
             out[data] = env.get_template("gear_set_points.scad.j2").render(**own, ring_part=False)
-        out[rel] = env.get_template(part(name).template).render(**own, **_here(rel, False, data))
+        out[rel] = env.get_template(part(name).template).render(**own, **_here(rel, False, data, t))
     return out
 
 
@@ -210,11 +212,15 @@ def type_data_file(kind: str) -> str:
     return f"{posixpath.splitext(DATA_FILE)[0]}_{kind.replace('-', '_')}.scad"
 
 
-def _here(rel: str, ring_part: bool, data: str = DATA_FILE) -> dict:
+def _here(rel: str, ring_part: bool, data: str = DATA_FILE, kind: str | None = None) -> dict:
     """A file's own context: its paths to the library, the data and the other parts; whether it is
-    one of the ring set's (:data:`generator.kit.parts.RING_SET`)."""
+    one of the ring set's (:data:`generator.kit.parts.RING_SET`). A listed wave generator type's own
+    file (``kind``) reads that type's swapped parts (``spacer_dual_disk`` reads ``wave_generator_dual_disk``)."""
+    def scad_of(part: str) -> str:
+        stem = swapped_name(part, kind) if kind is not None and part in SWAPPED else part
+        return layout.relative(rel, layout.scad_file(stem))
     return {"lib": layout.relative(rel, layout.LIBRARY_DIR) + "/", "data_path": layout.relative(rel, data),
-            "scad_of": lambda part, rel=rel: layout.relative(rel, layout.scad_file(part)), "ring_part": ring_part,
+            "scad_of": scad_of, "ring_part": ring_part,
             "fits_path": layout.relative(rel, layout.FITS_FILE)}
 
 
