@@ -237,7 +237,9 @@ module hd_coupon_rings(rings, height, wall, flange, flange_height, hole_min) {
 //   One round block of `radius` and `height` per entry of `bores`, centred at x = 0, 2 radius +
 //   gap, ..., each with the input bore bores[i] (a D-bore with bore_flats[i]) and the set-screw
 //   clamp `clamp` = [hole, nut_flats, nut_width, nut_offset, screw_z] as hd_wave_generator_cam()
-//   cuts it: a square hole along +x through the flat and a slot for the nut, open at the top.
+//   cuts it: a square hole along +x through the flat and a slot for the nut, open at the top; or
+//   the insert clamp [hole, screw_z] as hd_wave_generator_rollers() cuts it: one square hole for a
+//   heat-set insert from the flat out through the rim.
 //   Block i carries i + 1 notches on its rim (at 98 deg and on, clear of the slot).  One
 //   polyhedron of separate bodies.
 // Arguments:
@@ -245,7 +247,7 @@ module hd_coupon_rings(rings, height, wall, flange, flange_height, hole_min) {
 //   bore_flats = undef, or the D-flats' distances from the centre [mm], one per bore.
 //   radius = the blocks' radius [mm].
 //   height = the blocks' height [mm].
-//   clamp = [hole, nut_flats, nut_width, nut_offset, screw_z] [mm].
+//   clamp = [hole, nut_flats, nut_width, nut_offset, screw_z], or [hole, screw_z] for an insert [mm].
 //   ---
 //   gap = space between two blocks [mm]. Default: 3
 // Example(3D): A 5 mm D-shaft's clamps with an M3 set screw.
@@ -260,8 +262,7 @@ module hd_coupon_clamp(bores, bore_flats, radius, height, clamp, gap=3) {
     O = [for (i = [0:n - 1]) _hd_coupon_marked_circle(radius, i + 1, [0, 0])];
     B = [for (i = [0:n - 1]) _hd_bore_loop(bores[i], is_undef(bore_flats) ? undef : bore_flats[i])];
     oks = [for (i = [0:n - 1]) _hd_wg_check_clamp(clamp, O[i], B[i], 0, height, who)];
-    blocks = [for (i = [0:n - 1]) _hd_wg_clamp_block(O[i], B[i], 0, height, clamp[4], clamp[0] / 2, clamp[1] / 2,
-                                                      clamp[3], clamp[3] + clamp[2])];
+    blocks = [for (i = [0:n - 1]) _hd_wg_clamp_of(O[i], B[i], 0, height, clamp)];
     counts = [for (b = blocks) len([for (r = b[0], p = r[0]) 1])];
     base = [for (k = 0, o = 0; k < n; o = o + counts[k], k = k + 1) o];
     _hd_polyhedron([for (i = [0:n - 1], r = blocks[i][0]) [[for (p = r[0]) p + [i * pitch, 0]], r[1]]],

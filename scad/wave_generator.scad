@@ -91,7 +91,7 @@ include <_hd_common.scad>
 //   bore_flat = undef for a round bore, or the distance from the bore centre to the D-flat [mm], 0 < bore_flat < bore / 2. Default: undef
 //   hex = undef, or the size across flats of a hexagon socket [mm], > 0, used instead of the bore. Default: undef
 //   gap = inward offset of the profile [mm], >= 0. Default: 0
-//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] [mm]: the square hole's side, the nut slot's width and thickness, its inner face's distance from the axis (more than the bore's reach along +x), the screw axis's height (the slot inside the cam). Default: undef
+//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] [mm] (or [hole, screw_z]: a heat-set insert's square hole through the rim, as hd_wave_generator_rollers()): the square hole's side, the nut slot's width and thickness, its inner face's distance from the axis (more than the bore's reach along +x), the screw axis's height (the slot inside the cam). Default: undef
 // Example(3D): A cam clamped on a 5 mm D-shaft with an M3 set screw and nut.
 //   ell = [for (i = [0:179]) [20.6 * cos(2 * i), 19.4 * sin(2 * i)]];
 //   hd_wave_generator_cam(ell, width = 8, bore = 5.15, bore_flat = 2.075, clamp = [3.4, 5.7, 2.6, 3.3, 4], $fn = 48);
@@ -121,7 +121,7 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
         O = _hd_wg_offset(profile, gap);
         B = _hd_bore_loop(bore, bore_flat, hex);
         ok3 = _hd_wg_check_clamp(clamp, O, B, 0, width, who);
-        blk = _hd_wg_clamp_block(O, B, 0, width, clamp[4], clamp[0] / 2, clamp[1] / 2, clamp[3], clamp[3] + clamp[2]);
+        blk = _hd_wg_clamp_of(O, B, 0, width, clamp);
         _hd_polyhedron(blk[0], blk[1]);
     }
 }
@@ -176,7 +176,7 @@ module hd_wave_generator_cam(profile, width, bore, bore_flat=undef, hex=undef, g
 //   shoulder_diameter = diameter of the spacer ring [mm], between axle_diameter and roller_diameter; undef: axle_diameter + (roller_diameter - axle_diameter) / 4 (inside a bearing's inner race). Default: undef
 //   boss_diameter = diameter of the plate around each axle [mm], > axle_diameter and <= roller_diameter; undef: (axle_diameter + roller_diameter) / 2. Default: undef
 //   hex = undef, or the size across flats of a hexagon socket [mm] used instead of the bore (give bore = 0), e.g. for a hex key as a hand crank. Default: undef
-//   clamp = undef, or the set-screw clamp [hole, nut_flats, nut_width, nut_offset, screw_z] as in hd_wave_generator_cam(), in a boss round the bore on the plate's peg side (axle = "peg"); screw_z from the plate's top face. Default: undef
+//   clamp = undef, or the set-screw clamp in a boss round the bore on the plate's peg side (axle = "peg"), screw_z from the plate's top face: [hole, nut_flats, nut_width, nut_offset, screw_z] as in hd_wave_generator_cam(), or [hole, screw_z] for a heat-set insert: one square hole of side `hole` (the insert's printed hole) along +x from the bore's D-flat out through the boss's face, where the insert is pressed in flush and the set screw turned in through it. Default: undef
 //   clamp_boss = [diameter, height] of that boss [mm], clear of the shoulder rings; needed with clamp. Default: undef
 //   pilot = undef, or [diameter, depth] of a screw's pilot hole down each peg's axis from its end [mm] (axle = "peg"): a screw and a washer over the bore hold the bearing on. Default: undef
 //   peg_recess = how far each peg ends below its bearing's face [mm], in [0, roller_width), so that washer clamps the inner race on the shoulder. Default: 0
@@ -576,7 +576,7 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
     // the clamp's (or the socket's) boss stands on the plate round the bore, among the pegs: [diameter, height]
     OB = clamped ? _hd_circle_pts(clamp_boss[0] / 2, _hd_frag(clamp_boss[0] / 2))
          : plain ? _hd_circle_pts(socket_boss[0] / 2, _hd_frag(socket_boss[0] / 2)) : [];
-    L = clamped ? _hd_wg_clamp_loops(OB, B0, clamp[0] / 2, clamp[1] / 2, clamp[3], clamp[3] + clamp[2]) : [];
+    L = clamped ? _hd_wg_clamp_loops(OB, B0, clamp[0] / 2, clamp[0] / 2, 0, 0) : [];   // B with the hole's sides
     B = clamped ? L[1] : B0;
     np = _hd_frag(sd / 2);                             // rotate_extrude() takes the widest radius
     sh = span[0] > pw;                                 // a shoulder ring stands on the plate
@@ -593,8 +593,7 @@ module _hd_wg_peg_carrier(centers, ad, pw, hd, bd, sd, span, rw, bore, bore_flat
     rings0 = concat([[O, 0], [O, pw], [B, 0], [B, pw]], peg_rings);
     off0 = _hd_offsets([for (r = rings0) r[0]]);
     nv = off0[len(rings0) - 1] + len(rings0[len(rings0) - 1][0]);
-    blk = clamped ? _hd_wg_clamp_block(OB, B0, pw, pw + clamp_boss[1], pw + clamp[4], clamp[0] / 2, clamp[1] / 2,
-                                       clamp[3], clamp[3] + clamp[2], base=nv, bottom=false)
+    blk = clamped ? _hd_wg_clamp_of(OB, B0, pw, pw + clamp_boss[1], clamp, base=nv, bottom=false)
           : plain ? _hd_wg_plain_boss(OB, B0, pw, pw + socket_boss[1], nv, ab) : [[], []];
     rings = concat(rings0, blk[0]);
     off = _hd_offsets([for (r = rings) r[0]]);
@@ -788,10 +787,65 @@ function _hd_wg_clamp_block(O, B, z0, z1, zc, a, n, s0, s1, base=0, bottom=true,
             _hd_wg_wall_idx(cl(2), cl(3))))
     [rings, faces];
 
+// The insert clamp (clamp = [hole, screw_z]): the block (z0 to z1, outline O, input hole B) with one
+// square hole of side 2a along +x at height zc, from the bore's D-flat out through the outline, for
+// a heat-set insert pressed in from outside, flush with the outline, and the set screw turned in
+// through it.  Three slabs whose loops share their vertices: [z0, zc - a]: O minus B;
+// [zc - a, zc + a]: one C-shaped loop (O, in along the hole to B, round B, back out);
+// [zc + a, z1]: O minus B.  The hole's flat roof is a 2a bridge (4 mm for an M3 insert).
+// Returns [rings, faces] as _hd_wg_clamp_block().
+function _hd_wg_insert_block(O, B, z0, z1, zc, a, base=0, bottom=true, ab=180) =
+    let(L = _hd_wg_clamp_loops(O, B, a, a, 0, 0), O2 = L[0], B2 = L[1],
+        iOp = L[3], iOm = L[4], iBp = L[5], iBm = L[6],
+        nO = len(O2), nB = len(B2),
+        // rings: O2 at z0, zc - a, zc + a, z1 (0, 2, 4, 6), B2 likewise (1, 3, 5, 7)
+        rings = [for (z = [z0, zc - a, zc + a, z1]) each [[O2, z], [B2, z]]],
+        off = [for (o = _hd_offsets([for (r = rings) r[0]])) base + o],
+        ix = function(r) [for (i = [0:len(rings[r][0]) - 1]) off[r] + i],
+        at = function(r, list) [for (i = list) off[r] + i],
+        cl = function(k) concat(at(2 * k, _hd_wg_run(iOp, iOm, 1, nO)), at(2 * k + 1, _hd_wg_run(iBm, iBp, -1, nB))),
+        // the hole's floor (level 1) and roof (level 2) between B and O
+        fl = function(k) concat(at(2 * k, _hd_wg_run(iOm, iOp, 1, nO)), at(2 * k + 1, _hd_wg_run(iBp, iBm, -1, nB))),
+        u = [cos(ab), sin(ab)], vb = _hd_extreme(B2, u), vo = _hd_extreme(O2, u),
+        rev = function(f) [for (i = [len(f) - 1:-1:0]) f[i]],
+        top = _hd_keyhole(ix(6), [[ix(7), vb, vo]]),
+        bot = _hd_keyhole(ix(0), [[ix(1), vb, vo]]),
+        faces = concat(
+            [top], bottom ? [rev(bot)] : [],
+            [fl(1), rev(fl(2))],
+            _hd_wall(off[0], off[2], nO), _hd_wall(off[4], off[6], nO),
+            _hd_wall(off[1], off[3], nB, hole=true), _hd_wall(off[5], off[7], nB, hole=true),
+            _hd_wg_wall_idx(cl(1), cl(2))))
+    [rings, faces];
+
+// Either clamp in a block from z0 to z1: the nut clamp [hole, nut_flats, nut_width, nut_offset,
+// screw_z] (_hd_wg_clamp_block) or the insert clamp [hole, screw_z] (_hd_wg_insert_block); screw_z
+// from z0.
+function _hd_wg_clamp_of(O, B, z0, z1, clamp, base=0, bottom=true, ab=180) =
+    len(clamp) == 2 ? _hd_wg_insert_block(O, B, z0, z1, z0 + clamp[1], clamp[0] / 2, base, bottom, ab)
+    : _hd_wg_clamp_block(O, B, z0, z1, z0 + clamp[4], clamp[0] / 2, clamp[1] / 2, clamp[3], clamp[3] + clamp[2],
+                         base, bottom, ab);
+
 // Checks the clamp arguments against the block they go into; returns true.  clamp = [hole, nut
 // across flats, nut slot width, slot's inner face from the axis, screw axis height]; O the block's
 // outline, B the input hole, [z0, z1] its span.
 function _hd_wg_check_clamp(clamp, O, B, z0, z1, who) =
+    is_list(clamp) && len(clamp) == 2 ? _hd_wg_check_insert_clamp(clamp, O, B, z0, z1, who)
+    : _hd_wg_check_nut_clamp(clamp, O, B, z0, z1, who);
+
+// The insert clamp [hole, screw_z] against its block: the hole narrower than the bore, inside the
+// block's height; returns true.
+function _hd_wg_check_insert_clamp(clamp, O, B, z0, z1, who) =
+    assert(_hd_pos(clamp[0]) && _hd_pos(clamp[1]),
+           str(who, ": clamp must be undef, [hole, nut_flats, nut_width, nut_offset, screw_z] or [hole, screw_z], all numbers > 0 (mm), got ", clamp))
+    let(a = clamp[0] / 2, zc = z0 + clamp[1], by = max([for (p = B) abs(p[1])]))
+    assert(a < by, str(who, ": the insert's hole (", 2 * a, " mm) must be narrower than the bore (", 2 * by, " mm)"))
+    assert(zc - a > z0 && zc + a < z1,
+           str(who, ": screw_z must leave the insert's hole inside the part: between ", a, " and ", z1 - z0 - a,
+               " mm, got ", clamp[1]))
+    true;
+
+function _hd_wg_check_nut_clamp(clamp, O, B, z0, z1, who) =
     let(ok = is_list(clamp) && len(clamp) == 5 && len([for (c = clamp) if (!_hd_pos(c)) 1]) == 0)
     assert(ok, str(who, ": clamp must be undef or [hole, nut_flats, nut_width, nut_offset, screw_z], all numbers > 0 (mm), got ", clamp))
     let(a = clamp[0] / 2, n = clamp[1] / 2, s0 = clamp[3], s1 = clamp[3] + clamp[2], zc = clamp[4],

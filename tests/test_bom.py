@@ -22,6 +22,7 @@ from generator.foundation.catalogue import SCREWS, SET_SCREW_KEY, SOCKET_KEY
 from generator.geometry.wave_generators import wave_types
 from generator.kit.build import build_model
 from generator.kit.parts.base import SECTIONS
+from generator.kit.parts.hardware import fasteners
 from generator.outputs.bom import bom, bom_csv, bom_files, bom_from_csv, bom_json, bom_markdown, merged
 from generator.outputs.print_mass import format_seconds, print_seconds
 from generator.outputs.print_summary import print_summary
@@ -105,8 +106,11 @@ def test_the_demo_bom(demo):
     d = {r["item"]: r for r in rows}
     # the designations a maker orders by
     assert d["socket head cap screw M3 x 30"]["designation"] == "ISO 4762 M3 x 30"
-    assert d["hex nut M3"]["designation"] == "ISO 4032 M3"
-    assert d["set screw M3 x 5"]["designation"] == "ISO 4029 M3 x 5"
+    # the clamp's set screw is held by a heat-set insert in the roller carrier's boss, not a nut (issue 17:
+    # 1.5 d engaged): no nut to buy, one insert more
+    assert not any(r["item"].startswith("hex nut") for r in rows)
+    assert d["set screw M3 x 6"]["designation"] == "ISO 4029 M3 x 6"
+    assert "4.755 mm (1.58 d)" in d["set screw M3 x 6"]["use"] and "clamp boss" in d["heat-set insert M3"]["use"]
     assert d["ball bearing 6806"]["designation"].startswith("ISO 15 61806-2RS")
     assert d["ball bearing 608"]["designation"] == "ISO 15 608-2RS"
     assert d["heat-set insert M3"]["designation"] == "heat-set insert M3 x 5.7"
@@ -115,12 +119,15 @@ def test_the_demo_bom(demo):
     assert "dual shaft, 5 mm D-shaft front and rear (24 mm front, 10 mm or more rear)" in \
         d["stepper motor NEMA 17 (or any 5 mm D-shaft)"]["designation"]
     # the tools: M3 socket heads take 2.5 mm, the M3 set screw 1.5 mm, the M4 mounting screws 3 mm; the
-    # iron for the 22 inserts (12 in the ledge, 6 for the hub bolts, 4 in the load face); the wave generator's gauge is the gap the model leaves under the motor plate
+    # iron for the 23 inserts (12 in the ledge, 6 for the hub bolts, 4 in the load face, 1 in the clamp's boss); the wave generator's gauge is the gap the model leaves under the motor plate
     assert sorted(tool_keys(rows)) == [1.5, 2.5, 3.0]
     assert d["socket head cap screw M4 x 16"]["designation"] == "ISO 4762 M4 x 16"
     assert d["socket head cap screw M4 x 16"]["qty"] == 4 and "flange" in d["socket head cap screw M4 x 16"]["use"]
     assert "at most 5.7 mm into the hub" in d["heat-set insert M3"]["use"]
-    assert "22 M3 heat-set inserts" in d["soldering iron"]["use"]
+    assert "23 M3 heat-set inserts" in d["soldering iron"]["use"]
+    # as many inserts to buy as the placements put in the kit (generator.kit.parts.hardware.fasteners)
+    placed = [f for f in fasteners(model, 0.0) if "insert_" in f.model]
+    assert d["heat-set insert M3"]["qty"] == len(placed) == 23
     wg, hk = model.placements["wave_generator"], model.housing
     gap = hk.plate_z - (wg.z if wg.flip else wg.z + model.wave_parts.height)
     assert gap == pytest.approx(4.0) and d["height gauge 4 mm"]["section"] == "tools"

@@ -302,10 +302,15 @@ def test_what_carries_what_touches_and_turning_parts_run_free(drive, phase):
 ENGAGE = {"insert": 1.5, "printed": 1.5, "none": 1.5,
           "motor": (NEMA17["thread_depth"] - MOTOR_TIP) / SCREWS[NEMA17["screw"]].diameter}
 #: The fasteners whose thread is a nut's, each with why it is not 1.5 d: a nut's whole height m is
-#: what there is to engage (ISO 4032: m = 0.8 d for M3, as strong as its screw, ISO 898-2).
-NUT_EXCEPTIONS = {"set_screw": "the wave generator's clamp: its set screw through one ISO 4032 nut in the slot "
-                               "(0.8 d), a point's push on the D-flat, not a tensile joint; short of 1.5 d (a second "
-                               "nut in a longer slot would give 1.6 d: issue 17 item 5, still open)"}
+#: what there is to engage (ISO 4032: m = 0.8 d for M3, as strong as its screw, ISO 898-2). The
+#: roller carriers' clamp has a heat-set insert in its boss (1.58 d, ENGAGE["insert"]); the cams'
+#: and the dual-disk's set screw still sits 41 mm inside the cam (turned from its rim) or under the
+#: hub's journals (turned from a key pocket), where no soldering iron reaches to press an insert.
+NUT_EXCEPTIONS = {"set_screw": "the cams' and the dual-disk's clamp: its set screw through one ISO 4032 nut in "
+                               "the slot (0.8 d), a point's push on the D-flat, not a tensile joint; no insert can be "
+                               "pressed in that deep (issue 17 item 5, open for these types)"}
+#: The hardware kinds whose clamp takes a nut (NUT_EXCEPTIONS); the rollers' takes an insert.
+NUT_KINDS = ("cam", "disks")
 
 
 def _guide_name(name: str, fast: dict) -> str:
@@ -424,7 +429,8 @@ def test_every_fastener_seats_and_engages(drive):
         if f.thread:
             d = SCREWS[f.size].diameter
             # a thread in a nut is an exception the test names (NUT_EXCEPTIONS), never a silent pass
-            assert f.thread != "nut" or f.name in NUT_EXCEPTIONS, (drive["kind"], f.name, "a nut's 0.8 d, not 1.5 d")
+            assert f.thread != "nut" or (f.name in NUT_EXCEPTIONS and model.wave_parts.kind in NUT_KINDS), \
+                (drive["kind"], f.name, "a nut's 0.8 d, not 1.5 d")
             need = SCREWS[f.size].nut_height if f.thread == "nut" else ENGAGE[f.thread] * d
             lines.setdefault(f.name.rstrip("0123456789_"), f"  {f.name:16s} on {f.seat:16s} {g:.4f} mm; {f.thread:7s} "
                              f"{got['engaged']:.3f} mm engaged ({got['engaged'] / d:.2f} d, needs {need:.2f})")
@@ -663,11 +669,14 @@ def test_hardware_models_have_the_real_sizes(drive):
             assert np.ptp(v[:, 2]) == pytest.approx(sc.nut_height), name
             d1 = sc.diameter - 1.0825 * {"M2": 0.4, "M2.5": 0.45, "M3": 0.5, "M4": 0.7, "M5": 0.8}[sc.name]
             assert 0.5 * d1 <= r.min() + 1e-4 <= 0.5 * d1 + SAGITTA + 2e-4, name
-        elif name.startswith("insert_"):    # inside the printed hole's 24-gon, bore D1, the insert's length
+        elif name.startswith(("insert_", "clamp_insert_")):    # inside the printed hole's 24-gon, bore D1, the insert's length
             from generator.kit.housing import INSERT
-            size = name.removeprefix("insert_")
+            size = name.rpartition("_")[2]
             hole, length = INSERT[size]
-            assert r.max() == pytest.approx(0.5 * hole * math.cos(math.pi / 24), abs=1e-4), name
+            if name.startswith("clamp_"):   # the clamp's square hole: a corner on each side, within the square
+                assert r.max() == pytest.approx(0.5 * hole, abs=1e-4) and np.abs(v[:, :2]).max() == pytest.approx(0.5 * hole), name
+            else:
+                assert r.max() == pytest.approx(0.5 * hole * math.cos(math.pi / 24), abs=1e-4), name
             assert np.ptp(v[:, 2]) == pytest.approx(length), name
         elif name == "nema17":
             assert np.ptp(v[:, 0]) == pytest.approx(NEMA17["body"]) and v[:, 2].min() == -NEMA17["pilot_height"]

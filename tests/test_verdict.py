@@ -101,5 +101,7 @@ def test_a_fine_nozzle_gets_a_boss_long_enough_for_a_stock_set_screw(capsys):
     from generator.config.reader import load_config
     from generator.kit.build import build_model
     cl = build_model(load_config(DEMO, ["printing.nozzle=0.1"])).housing.clamp
-    assert cl.reach + cl.length <= cl.outside + 1e-9 and cl.length >= cl.nut_offset + cl.nut_width - cl.reach
+    # the insert (the rollers' clamp) 3 nozzle widths off the flat, the set screw ending inside it, 1.5 d engaged
+    assert cl.insert is not None and cl.nut_offset >= cl.reach + 0.3 - 1e-9
+    assert cl.reach + cl.length <= cl.insert_span[1] + 1e-9 and cl.engaged >= 1.5 * 3.0 - 1e-9
     # (the default nozzle's boss is unchanged: scripts/golden_outputs.py, every generated file the same)

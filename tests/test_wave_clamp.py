@@ -1,11 +1,13 @@
 """The wave generator's set-screw clamp, checked on the rendered STL (OpenSCAD 2021.01 + manifold3d).
 
-For the four-roller (a boss among the pegs) and the cosine cam (the clamp in the cam's own width)
-of examples/demo.toml: the part is one closed manifold of genus 3 (the bore, the screw's hole and
-the nut's slot), its volume is the unclamped part's (rendered with ``-D clamp=false``) plus the boss
-minus the voids computed with shapely from the same polygons, and an M3 set screw (a cylinder
-along the hole's axis) and the nut (a hexagonal prism standing on a corner in its slot) fit in the
-voids without touching the part.
+For the four-roller (a boss among the pegs, its set screw in a heat-set insert pressed into the
+boss's face) and the cosine cam (the clamp in the cam's own width, a nut in a slot) of
+examples/demo.toml: the part is one closed manifold of genus 3 (the bore, the screw's hole and the
+nut's slot; genus 2 with the insert: the bore and the insert's hole), its volume is the unclamped
+part's (rendered with ``-D clamp=false``) plus the boss minus the voids computed with shapely from
+the same polygons, and an M3 set screw (a cylinder along the hole's axis) and the nut (a
+hexagonal prism standing on a corner in its slot) or the insert (a cylinder of its hole's
+diameter, flush with the boss's face) fit in the voids without touching the part.
 """
 
 from __future__ import annotations
@@ -60,7 +62,9 @@ def test_one_closed_manifold_of_genus_three(clamped):
     m3 = _m3()
     man = solid(mesh)
     assert man.status() == m3.Error.NoError and mesh.is_watertight and mesh.is_winding_consistent
-    assert man.genus() == 3, man.genus()          # bore + screw hole + nut slot
+    cl = model.housing.clamp
+    # bore + screw hole + nut slot; with an insert bore + the insert's hole
+    assert man.genus() == (2 if cl.insert else 3), man.genus()
     assert solid(bare).genus() == 1               # the bare part: the bore only
 
 
@@ -71,7 +75,7 @@ def test_volume_is_the_bare_part_plus_boss_minus_the_voids(clamped):
     B = Polygon(circle(0.5 * hole.diameter)).intersection(box(-10, -10, hole.flat, 10))
     a, n = 0.5 * cl.hole, 0.5 * cl.nut_flats
     s0, s1 = cl.nut_offset, cl.nut_offset + cl.nut_width
-    R = box(s0, -n, s1, n)
+    R = box(s0, -n, s1, n) if not cl.insert else Polygon()   # the insert's hole has no slot
     roof = cl.screw_z + cl.nut_flats / math.sqrt(3)
     floor = cl.screw_z - cl.nut_flats / math.sqrt(3)
     if cl.pocket:   # dual-disk: the slot (to its roof) and the key pocket (to the hole's top) open at z = 0
@@ -118,6 +122,21 @@ def test_the_set_screw_and_the_nut_fit_in_their_voids(clamped):
         hexagon = [(r * math.cos(math.radians(90 + 60 * i)), r * math.sin(math.radians(90 + 60 * i))) for i in range(6)]
         return along_x(m3.Manifold.extrude(m3.CrossSection([hexagon]), 2.4), (cl.nut_offset + 0.1, 0.0, z))
 
+    if cl.insert:
+        # the heat-set insert: a cylinder of its hole's diameter from its inner end to the boss's face
+        lo, hi = cl.insert_span
+        def insert(dia):
+            return along_x(m3.Manifold.cylinder(hi - lo, 0.5 * dia, -1.0, 48), (lo, 0.0, z))
+        assert (part ^ insert(cl.insert[0])).volume() < 1e-6
+        # and it is the hole that holds it: one 0.4 mm larger (its knurl) melts into the part all round
+        assert (part ^ insert(cl.insert[0] + 0.4)).volume() > 1.0
+        # flush with the face: inside the boss's polygon, which it would leave 0.05 mm further out
+        O = Polygon(circle(0.5 * cl.boss[0]))
+        a = 0.5 * cl.insert[0]
+        assert box(lo, -a, hi, a).within(O) and not box(lo, -a, hi + 0.05, a).within(O)
+        # the set screw ends inside it, engaged 1.5 d or more
+        assert lo <= cl.reach + cl.length <= hi and cl.engaged >= 1.5 * 3.0 - 1e-9 and lo > cl.reach
+        return
     assert (part ^ nut(5.5)).volume() < 1e-6
     # and it is the slot that holds it: a nut 0.4 mm larger across flats than the slot hits the part
     assert (part ^ nut(cl.nut_flats + 0.4)).volume() > 1e-3
@@ -134,7 +153,7 @@ def test_the_motor_shaft_reaches_the_set_screw(clamped):
     c = v.mean(axis=1)
     up = mesh.face_normals[:, 2] > 0.999 if not P[2, 2] < 0 else mesh.face_normals[:, 2] < -0.999
     hole_floor = up & (np.abs(c[:, 2] - (z0 - 0.5 * cl.hole if not P[2, 2] < 0 else z0 + 0.5 * cl.hole)) < 1e-3) \
-        & (c[:, 0] > 0) & (c[:, 0] < cl.nut_offset) & (np.abs(c[:, 1]) < 0.5 * cl.hole)
+        & (c[:, 0] > 0) & (c[:, 0] < (cl.outside if cl.insert else cl.nut_offset)) & (np.abs(c[:, 1]) < 0.5 * cl.hole)
     assert hole_floor.any()
     placed = (P[:3, :3] @ c[hole_floor].T).T + P[:3, 3]
     lowest = placed[:, 2].min()
@@ -168,6 +187,21 @@ def test_the_clamps_walls_are_two_nozzle_widths(clamped):
     def run_at(runs, x):
         return next(b - a for a, b in runs if a - 1e-9 <= x <= b + 1e-9)
 
+    if cl.insert:
+        # the insert's hole: measured on an axial section in the plane y = 0.3 mm at the insert's
+        # middle, the boss's wall under and over it (the insert's knurl melts into them)
+        lo, hi = cl.insert_span
+        sec = polygons(man.translate([0.0, -0.3, 0.0]).rotate([90.0, 0.0, 0.0]).slice(0.0))
+        flip = sec.bounds[1] < -1e-6
+        runs = pieces(sec, LineString([(0.5 * (lo + hi), -500), (0.5 * (lo + hi), 500)]))
+        runs = sorted((-b, -a) for a, b in runs) if flip else runs
+        a = 0.5 * cl.hole
+        under, over = run_at(runs, zc - a - 0.01), run_at(runs, zc + a + 0.01)
+        print(f"\n{kind}: the insert's hole {cl.hole:g} mm at z {zc:g}: {under:.3f} mm of boss under it, {over:.3f} over it")
+        # under it the boss stands on the plate (the section runs on into it), over it the boss's top
+        assert under >= cl.screw_z - a - 1e-6 and over == pytest.approx(cl.boss[1] - cl.screw_z - a, abs=1e-6)
+        assert min(under, over) >= need
+        return
     # beside the nut, off the screw's hole (below it for the dual-disk, whose slot opens at z = 0)
     z = zc - 0.5 * (0.5 * cl.hole + corner) if cl.pocket else zc + 0.5 * (0.5 * cl.hole + corner)
     runs = pieces(polygons(man.slice(float(z))), LineString([(-200, 0.3), (200, 0.3)]))

@@ -18,6 +18,10 @@ from generator.foundation.errors import GeometryError
 SET_SCREW_LENGTHS = (3, 4, 5, 6, 8, 10, 12, 16, 20)
 #: Axial running gap between a turning and a standing part [mm].
 RUN_GAP = 0.5
+#: M3 heat-set insert (CNC Kitchen "standard" size): printed hole diameter and length [mm].
+INSERT = {"M3": (4.0, 5.7), "M2.5": (3.6, 4.0), "M2": (3.2, 3.0), "M4": (5.6, 8.1), "M5": (6.4, 9.5)}
+#: Least thread a set screw engages in its insert, in nominal diameters d (issue 17: 1.5 d).
+ENGAGE_D = 1.5
 
 
 @dataclass(frozen=True)
@@ -30,6 +34,11 @@ class ClampDims:
     ``nut_width`` thick, its inner face ``nut_offset`` from the axis, open at the block's top; its
     floor nut_flats / sqrt(3) below the screw's axis (the nut's lower corner).
     ``boss`` is [diameter, height] of the roller carrier's boss (None for a cam).
+
+    The roller carrier's boss holds a heat-set insert instead of the nut (``insert``: its hole and
+    length): one square hole of side ``hole`` (the insert's hole) from the D-flat out through the
+    boss's face, the insert pressed in from outside flush with the face, its inner end
+    ``nut_offset`` from the axis; ``nut_flats`` and ``nut_width`` are 0 (there is no slot).
     """
 
     screw: str
@@ -44,10 +53,32 @@ class ClampDims:
     outside: float                 # the block's outline along +x (the boss's radius, the cam's rim)
     pocket: tuple[float, float] | None = None   # dual-disk: the key pocket's end (from the axis) and width
     catch: float = RUN_GAP         # the spacer stops this short of the clamped wave generator
+    insert: tuple[float, float] | None = None   # the roller carrier's heat-set insert: [hole, length]
 
     @property
     def scad(self) -> list[float]:
+        """scad/wave_generator.scad's ``clamp``: [hole, screw_z] with an insert, else the nut clamp's five."""
+        if self.insert is not None:
+            return [self.hole, self.screw_z]
         return [self.hole, self.nut_flats, self.nut_width, self.nut_offset, self.screw_z]
+
+    @property
+    def insert_span(self) -> tuple[float, float] | None:
+        """The insert's inner and outer end along +x from the axis [mm], or None (a nut)."""
+        if self.insert is None:
+            return None
+        return self.nut_offset, round(self.nut_offset + self.insert[1], 4)
+
+    @property
+    def engaged(self) -> float:
+        """The set screw's thread in what holds it, along +x [mm]: in the insert from its inner end to
+        the screw's socket end (the screw ends inside it), or through the whole nut."""
+        end = self.reach + self.length
+        if self.insert is not None:
+            lo, hi = self.insert_span
+            return round(min(end, hi) - max(self.reach, lo), 4)
+        nut_x = self.nut_offset + self.nut_width - SCREWS[self.screw].nut_height   # pulled to the slot's outer face
+        return round(min(end, nut_x + SCREWS[self.screw].nut_height) - max(self.reach, nut_x), 4)
 
 
 #: The key pocket of the dual-disk's clamp: longer than a 1.5 mm L key's short arm (ISO 2936: 14 mm) [mm].
@@ -63,11 +94,15 @@ def _circle_in(p, c, r) -> bool:
 def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
     """The set-screw clamp of a wave generator on a motor shaft, or None (a hex socket).
 
-    Hole d + printing.hole_clearance (3.4 mm for M3), slot s + c / 2 by m + c / 2 (the nut traps'
-    allowance), three nozzle widths of wall between bore, slot and outside; the slot's floor
-    nut_flats / sqrt(3) below the screw (the nut stands on a corner). The roller carrier gets a
-    boss among its pegs, its screw axis a wall above the nut's lower corner, twice that high; a
-    cam takes the clamp in its own width (screw axis at mid-width). A dual-disk's journals are
+    The roller carrier gets a boss among its pegs with a heat-set insert (INSERT: 4.0 x 5.7 mm for
+    M3) pressed in radially from the boss's face: a square hole of the insert's side from the flat
+    out, the insert's inner end three nozzle widths off the flat, the set screw the longest stock
+    length that ends inside the insert and engages it by ENGAGE_D d (1.5 d: M3 x 6, 4.78 mm, in an
+    18.5 mm boss for the 5 mm D-shaft); the boss's screw axis s / sqrt(3) + a wall up, twice that
+    high (the nut clamp's height, kept). Elsewhere a nut: hole d + printing.hole_clearance (3.4 mm
+    for M3), slot s + c / 2 by m + c / 2 (the nut traps' allowance), three nozzle widths of wall
+    between bore, slot and outside; the slot's floor nut_flats / sqrt(3) below the screw (the nut
+    stands on a corner); a cam takes the clamp in its own width (screw axis at mid-width). A dual-disk's journals are
     under their bearings and the motor shaft ends inside its hub, so its set screw sits just above
     the shaft's end (`tip`: its height in the hub's print frame, from housing_kit; 0.5 mm and half
     the hole above it) and is turned from a key pocket open at the hub's end away from the motor
@@ -101,22 +136,44 @@ def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
     need = math.hypot(s1 + wall, 0.5 * nf)
     corner = nf / math.sqrt(3)          # the nut stands on a corner in its slot, centred on the screw
     if wp.kind == "rollers":
-        boss_d = math.ceil(2 * need / 0.5 - 1e-9) * 0.5
-        # the boss is at least long enough, from the flat, for the shortest stock set screw that passes the
-        # nut (thin walls of a fine nozzle would leave no stock length room otherwise)
-        shortest = next((L for L in SET_SCREW_LENGTHS if L >= s1 - reach + 0.5 - 1e-9), None)
-        if shortest is not None:
-            boss_d = max(boss_d, math.ceil(2 * (reach + shortest) / 0.5 - 1e-9) * 0.5)
+        # a heat-set insert in the boss (its set screw engages ENGAGE_D d or more; a nut's 0.8 d would not):
+        # one square hole of the insert's side from the flat out through the boss's face, the insert
+        # flush with the face where the hole's sides leave it (the boss's polygon, inscribed circle),
+        # its inner end a wall off the flat; the set screw the longest stock length that ends inside
+        # the insert, engaged ENGAGE_D d or more; the boss the smallest (0.5 mm steps) that gives both
+        ins_hole, ins_len = INSERT[sc.name]
+        a = 0.5 * ins_hole
+        if not a < by:
+            raise GeometryError(f"printing.screw: the {sc.name} heat-set insert's {ins_hole:g} mm hole is wider than "
+                                f"the {wp.input.diameter:g} mm input bore; allowed: a smaller printing.screw, or a "
+                                f"larger wave_generator.shaft_size")
+        boss_d = math.ceil(2 * (reach + wall + ins_len) / 0.5 - 1e-9) * 0.5
+        for _ in range(80):
+            rb_ = 0.5 * boss_d
+            nb_ = math.ceil(max(min(360.0 / 3.0, 2 * math.pi * rb_ / 0.3), 5))
+            x_out = math.floor(math.sqrt((rb_ * math.cos(math.pi / nb_)) ** 2 - a * a) / 0.01 + 1e-9) * 0.01
+            x_in = round(x_out - ins_len, 4)
+            fit = [L for L in SET_SCREW_LENGTHS if reach + L <= x_out + 1e-9]
+            if x_in >= reach + wall - 1e-9 and fit and reach + fit[-1] - x_in >= ENGAGE_D * sc.diameter - 1e-9:
+                break
+            boss_d += 0.5
+        else:
+            raise GeometryError(f"printing.screw: no stock {sc.name} set screw engages the {sc.name} heat-set "
+                                f"insert by {ENGAGE_D:g} d inside a boss; allowed: another printing.screw")
+        length = fit[-1]
+        # the boss keeps the nut clamp's height (2 (s / sqrt(3) + wall): the axial stack round it, the
+        # spacer and the gauge gap, is unchanged); the insert's hole has zc - a of wall above and below
         zc = round(corner + wall, 2)
         boss = (boss_d, round(2 * zc, 4))
-        outside = 0.5 * boss_d
         inner = min(math.hypot(*c_) for c_ in wp.centers)
         sd = wp.axle + (2 * wp.radius - wp.axle) / 4          # the shoulder rings (hd_wave_generator_rollers)
         if not inner - 0.5 * sd > 0.5 * boss_d:
             raise GeometryError(f"wave_generator.shaft_size: the clamp's {boss_d:g} mm boss round the input reaches "
                                 f"the rollers' shoulder rings ({2 * (inner - 0.5 * sd):.2f} mm free); allowed: a "
                                 f"smaller shaft_size or printing.screw, or larger rollers")
-    elif wp.kind == "disks":
+        return ClampDims(sc.name, round(ins_hole, 4), 0.0, 0.0, x_in, zc, boss, length, round(reach, 4),
+                         round(0.5 * boss_d, 4), None, insert=(ins_hole, ins_len))
+    if wp.kind == "disks":
         boss = None
         a = 0.5 * hole
         p0 = s1 + (s0 - reach)

@@ -38,18 +38,18 @@ from dataclasses import dataclass, field
 
 from generator.foundation.catalogue import BEARINGS, SCREW_LENGTHS, SCREWS, Bearing, bearing
 from generator.foundation.errors import GeometryError
-from generator.kit.clamp import KEY_POCKET, RUN_GAP, SET_SCREW_LENGTHS, ClampDims, clamp_dims  # noqa: F401 (re-exported)
+from generator.kit.clamp import INSERT, KEY_POCKET, RUN_GAP, SET_SCREW_LENGTHS, ClampDims, clamp_dims  # noqa: F401 (re-exported)
 from generator.kit.dims import Placement3D
 from generator.kit.model import GearModel, part_placements, wave_generator_parts
 
 #: NEMA 17 face (NEMA ICS 16): M3 holes on a 31 mm square, a 22 mm pilot boss 2 mm high, a 5 mm shaft
 #: 24 mm long from the face (the common stepper's; the pilot boss included). The dual-shaft motor the
 #: kit's knob needs (generator/kit/parts/input.py): the common 40 mm body (34 to 48 mm are sold) and a
-#: rear shaft of at least 10 mm from the body's back (dual-shaft 17HS motors: 10 to 24 mm).
+#: rear shaft of at least 10 mm from the body's back (dual-shaft 17HS motors: 10 to 24 mm). Its
+#: tapped holes' thread_depth: the common 17HS motor drawings' "4 x M3, depth 4.5" (the motor screws'
+#: 1.33 d, not the kit's 1.5 d, is this limit: tests/test_placements.py ENGAGE).
 NEMA17 = {"hole_square": 31.0, "screw": "M3", "pilot": 22.0, "pilot_height": 2.0, "shaft": 5.0,
           "body": 42.3, "thread_depth": 4.5, "shaft_length": 24.0, "body_length": 40.0, "rear_shaft": 10.0}
-#: M3 heat-set insert (CNC Kitchen "standard" size): printed hole diameter and length [mm].
-INSERT = {"M3": (4.0, 5.7), "M2.5": (3.6, 4.0), "M2": (3.2, 3.0), "M4": (5.6, 8.1), "M5": (6.4, 9.5)}
 #: Radial clearance of the centring fits (circular spline in the housing tube, skirt on the tube) by
 #: default [mm]: printing.centring_clearance (diametral) defaults to twice it.
 CS_FIT = 0.1
@@ -682,8 +682,8 @@ def _centring_coupons(model: GearModel) -> tuple[dict, dict]:
 def _clamp_coupon(model: GearModel) -> dict | None:
     """The bore coupon's set-screw clamp: the wave generator's own (HousingKit.clamp) in a round block [mm].
 
-    The square hole, the nut's slot and its offset from the axis are the clamp's (ClampDims). The
-    block is the roller carrier's boss (ClampDims.boss) where there is one; round a cam's or the
+    The square hole, the nut's slot and its offset from the axis are the clamp's (ClampDims); with
+    the roller carrier's heat-set insert, its square hole alone. The block is the roller carrier's boss (ClampDims.boss) where there is one; round a cam's or the
     dual-disk hub's clamp it is the boss the rollers' rule gives: the slot's floor 3 nozzle widths
     above the bed, the screw's axis the nut's corner s / sqrt(3) above it, as high again above the
     axis; the radius holds the slot's outer corners and the set screw from the flat, 3 nozzle widths
@@ -700,8 +700,9 @@ def _clamp_coupon(model: GearModel) -> dict | None:
         height = round(2 * zc, 4)
         need = max(math.hypot(cl.nut_offset + cl.nut_width + wall, 0.5 * cl.nut_flats), cl.reach + cl.length)
         radius = math.ceil(2 * need / 0.5 - 1e-9) * 0.25
-    return {"scad": [cl.hole, cl.nut_flats, cl.nut_width, cl.nut_offset, zc], "radius": round(radius, 4),
-            "height": round(height, 4), "screw": cl.screw, "length": cl.length, "gap": RING_GAP}
+    return {"scad": [cl.hole, zc] if cl.insert else [cl.hole, cl.nut_flats, cl.nut_width, cl.nut_offset, zc],
+            "radius": round(radius, 4), "height": round(height, 4), "screw": cl.screw, "length": cl.length,
+            "gap": RING_GAP, "insert": cl.insert}
 
 
 def coupon_dims(model: GearModel) -> dict:

@@ -221,6 +221,15 @@ def insert_mesh(hole: float, length: float, bore: float):
     return extrude(circle_loop(r, n), 0.0, length, circle_loop(0.5 * bore, n, outside=True))
 
 
+def square_insert_mesh(hole: float, length: float, bore: float):
+    """The clamp's heat-set insert in its square hole of side `hole` (scad/wave_generator.scad's
+    insert clamp) as a ring, z from 0 to its length: outside the hole's inscribed circle, a corner
+    on each side's normal (segments() gives a multiple of 4), so it rests on the four sides without
+    overlapping them; its bore the thread's minor diameter `bore` [mm]."""
+    n = segments(0.5 * hole)
+    return extrude(circle_loop(0.5 * hole, n), 0.0, length, circle_loop(0.5 * bore, n, outside=True))
+
+
 def set_screw_mesh(diameter: float, length: float):
     """A set screw (ISO 4029) as a cylinder: its socket end at z = 0, its point at -length [mm]."""
     return extrude(circle_loop(0.5 * diameter, segments(0.5 * diameter)), -length, 0.0)
@@ -249,6 +258,8 @@ def _bought_models(model) -> dict[str, tuple]:
             out[f.model] = screw_mesh(sc.diameter, sc.head_diameter, sc.head_height, length)
         elif f.model.startswith("nut_"):
             out[f.model] = nut_mesh(sc.nut_flats, sc.nut_height, minor_diameter(f.size))
+        elif f.model.startswith("clamp_insert_"):         # the clamp's, in its square hole
+            out[f.model] = square_insert_mesh(INSERT[f.size][0], INSERT[f.size][1], minor_diameter(f.size))
         else:                                           # insert_<size>
             out[f.model] = insert_mesh(INSERT[f.size][0], INSERT[f.size][1], minor_diameter(f.size))
     motor, shaft = input_parts(model)

@@ -104,8 +104,9 @@ def fasteners(m, ph: float) -> list[Fastener]:
       31 mm square, into the motor;
     * the mounting screws: heads on the flange, 45 + 360 i / n, through it (the maker's thread);
     * the load face's inserts: flush with it, 180 / n + 360 i / n, turning with the output;
-    * the clamp's set screw: along the wave generator's +x, its point on the D-flat, through its
-      nut, which the tightened screw pulls against the slot's outer face; turning with the input;
+    * the clamp's set screw: along the wave generator's +x, its point on the D-flat, in the roller
+      carrier's heat-set insert (flush with the boss's face) or through its nut, which the
+      tightened screw pulls against the slot's outer face; turning with the input;
     * the rollers' screws: heads on their washers (PegRetainer), turning with the input.
     """
     hk, wp, gs = m.housing, m.wave_parts, m.gear_set
@@ -184,21 +185,28 @@ def fasteners(m, ph: float) -> list[Fastener]:
                                 "torque_arm", f"load_insert_{i + 1}", "insert", minor_diameter(md.screw),
                                 round(min(md.screw_length - md.thickness, INSERT[md.screw][1]), 4),
                                 SOCKET_KEY[md.screw], "arm_screws", "arm_screws"))
-    # the clamp's set screw and its nut, turning with the wave generator
+    # the clamp's set screw and its heat-set insert (the roller carrier's boss) or nut, turning with the wave generator
     cl = hk.clamp
     if cl is not None:
         wave = with_wave(m, ph)
-        nut_x = cl.nut_offset + cl.nut_width - SCREWS[cl.screw].nut_height
         shaft = "motor_shaft" if input_parts(m)[0] else "input_shaft"
-        out.append(Fastener("clamp_nut", f"hex nut {cl.screw}", f"nut_{cl.screw}",
-                            wave @ shift(nut_x, 0.0, hk.screw_axis_z) @ _ALONG_X, cl.screw, "wave_generator", "", "",
-                            0.0, 0.0, None, "set_screw", "nuts"))
         end = cl.reach + cl.length
+        if cl.insert is not None:
+            # pressed in flush with the boss's face: its inner end at ClampDims.insert_span[0]
+            lo, _ = cl.insert_span
+            out.append(Fastener("clamp_insert", f"heat-set insert {cl.screw}", f"clamp_insert_{cl.screw}",
+                                wave @ shift(lo, 0.0, hk.screw_axis_z) @ _ALONG_X, cl.screw, "wave_generator", "", "",
+                                0.0, 0.0, None, "set_screw", "inserts"))
+            holder, thread = "clamp_insert", "insert"
+        else:
+            nut_x = cl.nut_offset + cl.nut_width - SCREWS[cl.screw].nut_height
+            out.append(Fastener("clamp_nut", f"hex nut {cl.screw}", f"nut_{cl.screw}",
+                                wave @ shift(nut_x, 0.0, hk.screw_axis_z) @ _ALONG_X, cl.screw, "wave_generator", "", "",
+                                0.0, 0.0, None, "set_screw", "nuts"))
+            holder, thread = "clamp_nut", "nut"
         out.append(Fastener("set_screw", f"set screw {cl.screw} x {cl.length}", f"set_screw_{cl.screw}x{cl.length}",
-                            wave @ shift(end, 0.0, hk.screw_axis_z) @ _ALONG_X, cl.screw, shaft, "clamp_nut", "nut",
-                            minor_diameter(cl.screw),
-                            round(min(end, nut_x + SCREWS[cl.screw].nut_height) - max(cl.reach, nut_x), 4),
-                            SET_SCREW_KEY[cl.screw], "set_screw", "set_screw"))
+                            wave @ shift(end, 0.0, hk.screw_axis_z) @ _ALONG_X, cl.screw, shaft, holder, thread,
+                            minor_diameter(cl.screw), cl.engaged, SET_SCREW_KEY[cl.screw], "set_screw", "set_screw"))
     # the rollers' screws on their washers (the washers are placed by roller_retainers)
     rt = wp.retainer
     if rt is not None:
@@ -385,9 +393,15 @@ def _nut(size: str, qty: int, use: str) -> dict:
 
 
 def _clamp_nut(m) -> int:
-    """1 when the wave generator's clamp takes a nut of the kit's screw size, else 0."""
+    """1 when the wave generator's clamp takes a nut of the kit's screw size, else 0 (a heat-set insert: _insert_rows)."""
     cl = m.housing.clamp
-    return 1 if cl is not None and cl.screw == m.screw.name else 0
+    return 1 if cl is not None and cl.insert is None and cl.screw == m.screw.name else 0
+
+
+def _clamp_insert(m) -> int:
+    """1 when the wave generator's clamp takes a heat-set insert of the load face's size, else 0."""
+    cl = m.housing.clamp
+    return 1 if cl is not None and cl.insert is not None and cl.screw == m.housing.load_screw else 0
 
 
 def _nut_rows(m):
@@ -398,23 +412,37 @@ def _nut_rows(m):
 
 
 def _set_screw_rows(m):
-    # the clamp's set screw, its length checked in generator.kit.housing.clamp_dims: from the D-flat it
-    # passes the whole nut by 0.5 mm or more and ends inside the part
+    # the clamp's set screw, its length checked in generator.kit.clamp.clamp_dims: from the D-flat it
+    # ends inside the part and engages the roller carrier's insert by 1.5 d, or passes the whole nut
+    # by 0.5 mm or more
     cl = m.housing.clamp
     if cl is None:
         return []
     end = cl.reach + cl.length
+    d = SCREWS[cl.screw].diameter
     where = "the boss" if cl.boss else "the hub" if cl.pocket else "the cam"
-    out = [row("buy", f"set screw {cl.screw} x {cl.length}", 1, "hexagon socket set screw, cup point (DIN 916)",
-               "fixes the wave generator on the motor shaft, on its D-flat (the clamp); from the D-flat it passes "
+    if cl.insert is not None:
+        lo, hi = cl.insert_span
+        use = ("fixes the wave generator on the motor shaft, on its D-flat (the clamp); turned in through the "
+               f"boss's heat-set insert, it engages it {cl.engaged:g} mm ({cl.engaged / d:.2f} d) and ends "
+               f"{hi - end:.2f} mm inside the insert's outer end")
+    else:
+        use = ("fixes the wave generator on the motor shaft, on its D-flat (the clamp); from the D-flat it passes "
                f"the nut by {end - cl.nut_offset - cl.nut_width:.2f} mm and ends "
                + ((f"{2 * cl.nut_offset + cl.nut_width - cl.reach - end:.2f} mm short of the key pocket"
                    if 2 * cl.nut_offset + cl.nut_width - cl.reach - end > 0.005 else "flush with the key pocket")
-                  if cl.pocket else f"{cl.outside - end:.2f} mm inside {where}"),
-               designation=f"ISO 4029 {cl.screw} x {cl.length}")]
-    if not _clamp_nut(m):
+                  if cl.pocket else f"{cl.outside - end:.2f} mm inside {where}")
+               + f" (one ISO 4032 nut: {cl.engaged:g} mm, {cl.engaged / d:.2f} d)")
+    out = [row("buy", f"set screw {cl.screw} x {cl.length}", 1, "hexagon socket set screw, cup point (DIN 916)",
+               use, designation=f"ISO 4029 {cl.screw} x {cl.length}")]
+    if cl.insert is not None and not _clamp_insert(m):
+        ins = INSERT[cl.screw]
+        out.append(row("buy", f"heat-set insert {cl.screw}", 1, f"brass, knurled, {ins[1]:g} mm long, for a {ins[0]:g} mm "
+                       "printed hole", "in the wave generator's clamp boss (pressed in radially from the boss's face, "
+                       "flush with it)", designation=f"heat-set insert {cl.screw} x {ins[1]:g}"))
+    if cl.insert is None and not _clamp_nut(m):
         out.append(_nut(cl.screw, 1, f"in the wave generator's clamp: the slot open at {where}'s "
-                        f"{'free end' if cl.boss else 'top face' if not cl.pocket else 'end away from the motor'}"))
+                        f"{'top face' if not cl.pocket else 'end away from the motor'}"))
     return out
 
 
@@ -425,15 +453,20 @@ def _insert_rows(m):
     nh = hk.hub_bolts[0]
     hb = next(s for s in hk.screws if s.use.startswith("flexspline hub"))
     engaged = min(hk.hub_insert[1], hb.length - hb.grip)
-    # the hub bolts' inserts are the load face's (one size: printing.screw), so one row
-    return [row("buy", f"heat-set insert {hk.load_screw}", n_ledge + nh + hk.load_bolts[0],
+    # the hub bolts' inserts are the load face's (one size: printing.screw), so one row; the clamp's too
+    ci = _clamp_insert(m)
+    cl = hk.clamp
+    clamp_use = (f", 1 in the wave generator's clamp boss (pressed in radially from the boss's face, flush with it; "
+                 f"the set screw engages it {cl.engaged:g} mm, {cl.engaged / m.screw.diameter:.2f} d)") if ci else ""
+    return [row("buy", f"heat-set insert {hk.load_screw}", n_ledge + nh + hk.load_bolts[0] + ci,
                 f"brass, knurled, {ins[1]:g} mm long, for a {ins[0]:g} mm printed hole",
                 (f"{n_ledge} in the housing's ledge, " if n_ledge else "") +
                 f"{nh} in the output hub's hub bolt holes (pressed in from the load face up to the holes' ceiling, "
                 f"{hk.load_thickness - hk.hub_insert[1]:g} mm below the load face; the cup's screws engage "
                 f"{engaged:g} mm, {engaged / m.screw.diameter:.2f} d), "
                 f"{hk.load_bolts[0]} in the output hub's load face (blind holes: a load screw reaches at most "
-                f"{hk.load_screw_max:g} mm into the hub, so its length is at most what it clamps + {hk.load_screw_max:g} mm)",
+                f"{hk.load_screw_max:g} mm into the hub, so its length is at most what it clamps + {hk.load_screw_max:g} mm)"
+                + clamp_use,
                 designation=f"heat-set insert {hk.load_screw} x {ins[1]:g}")]
 
 
