@@ -226,8 +226,18 @@ $(OUT)/%.png: $(OUT)/%.scad $(NEEDS) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	@$(USE_PARAMS); scripts/render.sh "xvfb-run -a $(OPENSCAD)" $< $@ "$$@" --imgsize=1200,900 --viewall --autocenter --colorscheme=Tomorrow
 
-# The assembly turning a full revolution (an animated GIF) and an exploded view of the parts.
+# The assembly turning a full revolution (an animated GIF) and an exploded view of the parts; for
+# the demo also the README's and docs/printing.md's copies in docs/img/ (demo-assembly.gif,
+# demo-exploded.png), which the gif target used to leave as they were.
+GIF_DOCS ?= $(if $(filter examples/demo.toml,$(CONFIG)),docs/img,)
 gif: $(AD)/assembly.gif $(AD)/exploded.png
+ifneq ($(GIF_DOCS),)
+gif: $(GIF_DOCS)/demo-assembly.gif $(GIF_DOCS)/demo-exploded.png
+$(GIF_DOCS)/demo-assembly.gif: $(AD)/assembly.gif
+	cp $(call sq,$<) $(call sq,$@)
+$(GIF_DOCS)/demo-exploded.png: $(AD)/exploded.png
+	cp $(call sq,$<) $(call sq,$@)
+endif
 $(AD)/assembly.gif: $(AD)/assembly.scad $(DATA) $(LIB) | openscad
 	@WANT_XVFB=1 scripts/ensure_openscad.sh >/dev/null
 	@PY=$(PY) scripts/make_gif.sh $< $@
