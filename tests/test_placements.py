@@ -767,3 +767,34 @@ def test_placements_command_errors_are_one_line(capsys):
     code, out, err = run_cli(capsys, "placements", str(DEMO))
     rows = out.splitlines()[3:]
     assert code == 0 and [r.split()[0] for r in rows] == [p["name"] for p in placements(build_model(load_config(DEMO)))]
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="issue 17 item 3, open: standing motor down the spacer drops the 0.5 mm "
+                   "running gap onto the turning wave generator; only its foot on the cup hub (the other way) and "
+                   "its spigot's clearance fit locate it (measured and printed here)")
+def test_the_spacer_is_held_on_a_surface_both_ways(drive):
+    """The spacer turns with the cup: held axially on a surface in any orientation means a face of
+    something that turns with the cup within 0.05 mm on both sides of it along the axis. Measured on
+    the placed meshes at 0 deg: the spacer moved 0.05 mm down (away from the motor) and up (towards
+    it), and what it then overlaps; its free travel up, to the first part it meets, by bisection."""
+    sol, _ = report(drive, 0.0)
+    poses = _poses(drive)
+    sp = sol["spacer"]
+    pieces = {n: (m if isinstance(m, list) else [m]) for n, m in sol.items() if n != "spacer"}  # (the cup: 3 pieces)
+    near = [n for n, ms in pieces.items() if min(sp.min_gap(m, 1.0) for m in ms) < 1.0]
+
+    def hits(dz):
+        s = sp.translate([0.0, 0.0, dz])
+        return [n for n in near if sum((s ^ m).volume() for m in pieces[n]) > 1e-4]
+
+    down, up = hits(-0.05), hits(0.05)
+    lo, hi = 0.0, 1.0          # the free travel up (towards the motor) to the first contact
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if hits(mid) else (mid, hi)
+    first = hits(hi)
+    print(f"\n{drive['kind']}: the spacer 0.05 mm down meets {down}, 0.05 mm up {up}; it travels {lo:.3f} mm up "
+          f"to {first} ({'turning against it' if any(_turns_against(poses, 'spacer', n) for n in first) else 'with it'})")
+    held = [n for n in down + up if not _turns_against(poses, "spacer", n)]
+    assert any(not _turns_against(poses, "spacer", n) for n in down), (drive["kind"], down)
+    assert any(not _turns_against(poses, "spacer", n) for n in up), (drive["kind"], up, lo, first, held)

@@ -130,8 +130,10 @@ register(
          bom=lambda m: by_type_rows(m, lambda m, t: [row(
              "print", "spacer", 1, f"{swapped_name('spacer', t) if t else 'spacer'}.stl, {RIGID}",
              "holds the hand crank's wave generator in the tooth ring's plane; under a clamped one it "
-                            "stops 0.5 mm short and only catches it should the set screw slip; its spigot in the "
-                            "cup hub's bore holds it there either way up; print upright, top down")]),
+                            "stops 0.5 mm short and only catches it should the set screw slip; its spigot centres it "
+                            "in the cup hub's bore (a clearance fit), and with the drive standing motor down it "
+                            "drops those 0.5 mm onto the turning wave generator (grease its ends); print upright, "
+                            "top down")]),
          bom_order=40,
          guide=(GuideStep(60, "spacer and grease", ("spacer",), ("spacer",), alone=False, cut=True),),
          coupons=(), machined=False),
