@@ -321,3 +321,32 @@ def test_coupon_clamp(tmp_path):
                            f"[0, 0]), {h}, {bores[k]}, bore_flat = {flats[k]}, clamp = {cl}, $fn = {fn});", f"cam{k}")
         total += one.volume
     assert rel(mesh.volume, total) < 1e-6, (mesh.volume, total)
+
+
+@pytest.mark.render
+def test_insert_clamp_in_a_cam_block(tmp_path):
+    """The insert clamp [hole, screw_z] (scad/wave_generator.scad, _hd_wg_insert_block): a round block
+    r = 9.25 mm, 8.98 mm high, with a 5.15 mm D-bore (flat 2.075 mm from the axis) and one square 4 mm
+    hole along +x at mid-height from the flat out through the rim. One closed body of genus 2 (the
+    bore and the hole into it), its volume the plan's (the block's 48-gon less the D-bore, shapely)
+    times the height less the hole's 4 mm x its strip between the bore and the rim, and the hole's
+    floor and roof flat at screw_z -+ 2 mm."""
+    shapely = pytest.importorskip("shapely")
+    from shapely.geometry import Polygon, box
+    fn, r, h, d, flat, hole, zc = 48, 9.25, 8.98, 5.15, 2.075, 4.0, 4.49
+    wg = ROOT / "scad" / "wave_generator.scad"
+    mesh, _, _ = export(tmp_path, wg, f"hd_wave_generator_cam([for (i = [0:{fn - 1}]) {r} * [cos(360 * i / {fn}), "
+                        f"sin(360 * i / {fn})]], {h}, {d}, bore_flat = {flat}, clamp = [{hole}, {zc}], $fn = {fn});",
+                        "insert_clamp")
+    check_closed(mesh, genus=2)
+    O = Polygon(circle(r, fn))
+    B = Polygon(circle(0.5 * d, fn)).intersection(box(-10, -10, flat, 10))
+    plan = O.difference(B)
+    strip = box(0, -0.5 * hole, 100, 0.5 * hole).intersection(plan).area
+    want = plan.area * h - hole * strip
+    assert rel(mesh.volume, want) < 2e-4, (mesh.volume, want)
+    # the hole's floor and roof: faces normal to z at screw_z -+ hole / 2, inside the strip
+    c = mesh.triangles_center
+    for z, sign in ((zc - 0.5 * hole, 1.0), (zc + 0.5 * hole, -1.0)):
+        f = (np.abs(c[:, 2] - z) < 1e-4) & (np.abs(mesh.face_normals[:, 2] - sign) < 1e-9)
+        assert f.any() and np.abs(c[f, 1]).max() < 0.5 * hole and c[f, 0].min() > flat - 1e-6, z
