@@ -91,6 +91,42 @@ def _circle_in(p, c, r) -> bool:
     return math.hypot(p[0] - c[0], p[1] - c[1]) < r * math.cos(math.pi / n) - 1e-9
 
 
+def _insert_clamp(sc, reach: float, wall: float, by: float, corner: float, max_d: float) -> ClampDims | None:
+    """The roller carrier's boss with a heat-set insert (INSERT) pressed in radially from its face, or
+    None where it cannot hold the set screw by ENGAGE_D d (the caller then gives the boss a nut).
+
+    One square hole of the insert's side from the flat out through the boss's face, the insert flush
+    with the face where the hole's sides leave it (the boss's polygon, $fa = 3, $fs = 0.3: its
+    inscribed circle), its inner end a wall off the flat; the set screw the longest stock length that
+    ends inside the insert, engaged ENGAGE_D d or more; the boss the smallest (0.5 mm steps) that gives
+    both, narrower than `max_d` (the rollers' shoulder rings). The boss keeps the nut clamp's height, 2 (s / sqrt(3) + wall), so the axial stack round it
+    (the spacer, the gauge gap) is the same with either; the insert's hole then has zc - a of wall
+    above and below it. None where the insert's hole is wider than the bore."""
+    ins_hole, ins_len = INSERT[sc.name]
+    a = 0.5 * ins_hole
+    if not a < by:
+        return None
+    boss_d = math.ceil(2 * (reach + wall + ins_len) / 0.5 - 1e-9) * 0.5
+    if boss_d >= max_d:
+        return None
+    for _ in range(80):
+        rb_ = 0.5 * boss_d
+        nb_ = math.ceil(max(min(360.0 / 3.0, 2 * math.pi * rb_ / 0.3), 5))
+        x_out = math.floor(math.sqrt((rb_ * math.cos(math.pi / nb_)) ** 2 - a * a) / 0.01 + 1e-9) * 0.01
+        x_in = round(x_out - ins_len, 4)
+        fit = [L for L in SET_SCREW_LENGTHS if reach + L <= x_out + 1e-9]
+        if x_in >= reach + wall - 1e-9 and fit and reach + fit[-1] - x_in >= ENGAGE_D * sc.diameter - 1e-9:
+            break
+        boss_d += 0.5
+        if boss_d >= max_d:
+            return None             # (a nut's boss may still clear the rollers' shoulder rings)
+    else:
+        return None
+    zc = round(corner + wall, 2)
+    return ClampDims(sc.name, round(ins_hole, 4), 0.0, 0.0, x_in, zc, (boss_d, round(2 * zc, 4)), fit[-1],
+                     round(reach, 4), round(0.5 * boss_d, 4), None, insert=(ins_hole, ins_len))
+
+
 def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
     """The set-screw clamp of a wave generator on a motor shaft, or None (a hex socket).
 
@@ -135,45 +171,33 @@ def clamp_dims(gs, wp, tip: float | None = None) -> ClampDims | None:
                             f"wave_generator.shaft_size")
     need = math.hypot(s1 + wall, 0.5 * nf)
     corner = nf / math.sqrt(3)          # the nut stands on a corner in its slot, centred on the screw
-    if wp.kind == "rollers":
-        # a heat-set insert in the boss (its set screw engages ENGAGE_D d or more; a nut's 0.8 d would not):
-        # one square hole of the insert's side from the flat out through the boss's face, the insert
-        # flush with the face where the hole's sides leave it (the boss's polygon, inscribed circle),
-        # its inner end a wall off the flat; the set screw the longest stock length that ends inside
-        # the insert, engaged ENGAGE_D d or more; the boss the smallest (0.5 mm steps) that gives both
-        ins_hole, ins_len = INSERT[sc.name]
-        a = 0.5 * ins_hole
-        if not a < by:
-            raise GeometryError(f"printing.screw: the {sc.name} heat-set insert's {ins_hole:g} mm hole is wider than "
-                                f"the {wp.input.diameter:g} mm input bore; allowed: a smaller printing.screw, or a "
-                                f"larger wave_generator.shaft_size")
-        boss_d = math.ceil(2 * (reach + wall + ins_len) / 0.5 - 1e-9) * 0.5
-        for _ in range(80):
-            rb_ = 0.5 * boss_d
-            nb_ = math.ceil(max(min(360.0 / 3.0, 2 * math.pi * rb_ / 0.3), 5))
-            x_out = math.floor(math.sqrt((rb_ * math.cos(math.pi / nb_)) ** 2 - a * a) / 0.01 + 1e-9) * 0.01
-            x_in = round(x_out - ins_len, 4)
-            fit = [L for L in SET_SCREW_LENGTHS if reach + L <= x_out + 1e-9]
-            if x_in >= reach + wall - 1e-9 and fit and reach + fit[-1] - x_in >= ENGAGE_D * sc.diameter - 1e-9:
-                break
-            boss_d += 0.5
-        else:
-            raise GeometryError(f"printing.screw: no stock {sc.name} set screw engages the {sc.name} heat-set "
-                                f"insert by {ENGAGE_D:g} d inside a boss; allowed: another printing.screw")
-        length = fit[-1]
-        # the boss keeps the nut clamp's height (2 (s / sqrt(3) + wall): the axial stack round it, the
-        # spacer and the gauge gap, is unchanged); the insert's hole has zc - a of wall above and below
-        zc = round(corner + wall, 2)
-        boss = (boss_d, round(2 * zc, 4))
-        inner = min(math.hypot(*c_) for c_ in wp.centers)
-        sd = wp.axle + (2 * wp.radius - wp.axle) / 4          # the shoulder rings (hd_wave_generator_rollers)
+    inner = min(math.hypot(*c_) for c_ in wp.centers) if wp.kind == "rollers" else 0.0
+    sd = wp.axle + (2 * wp.radius - wp.axle) / 4 if wp.kind == "rollers" else 0.0   # the shoulder rings
+
+    def clear_of_shoulders(boss_d):
         if not inner - 0.5 * sd > 0.5 * boss_d:
             raise GeometryError(f"wave_generator.shaft_size: the clamp's {boss_d:g} mm boss round the input reaches "
                                 f"the rollers' shoulder rings ({2 * (inner - 0.5 * sd):.2f} mm free); allowed: a "
                                 f"smaller shaft_size or printing.screw, or larger rollers")
-        return ClampDims(sc.name, round(ins_hole, 4), 0.0, 0.0, x_in, zc, boss, length, round(reach, 4),
-                         round(0.5 * boss_d, 4), None, insert=(ins_hole, ins_len))
-    if wp.kind == "disks":
+    if wp.kind == "rollers":      # a heat-set insert where it holds the set screw by ENGAGE_D d, else a nut
+        ins = _insert_clamp(sc, reach, wall, by, corner, 2 * (inner - 0.5 * sd))
+        if ins is not None:
+            clear_of_shoulders(ins.boss[0])
+            return ins
+    if wp.kind == "rollers":
+        # no stock set screw engages the insert by ENGAGE_D d (M2: its 3 mm insert is 1.5 d long), or its
+        # hole is wider than the bore (M4 in a 5 mm D-bore): the nut in a slot at the boss's free end
+        boss_d = math.ceil(2 * need / 0.5 - 1e-9) * 0.5
+        # the boss is at least long enough, from the flat, for the shortest stock set screw that passes the
+        # nut (thin walls of a fine nozzle would leave no stock length room otherwise)
+        shortest = next((L for L in SET_SCREW_LENGTHS if L >= s1 - reach + 0.5 - 1e-9), None)
+        if shortest is not None:
+            boss_d = max(boss_d, math.ceil(2 * (reach + shortest) / 0.5 - 1e-9) * 0.5)
+        zc = round(corner + wall, 2)
+        boss = (boss_d, round(2 * zc, 4))
+        outside = 0.5 * boss_d
+        clear_of_shoulders(boss_d)
+    elif wp.kind == "disks":
         boss = None
         a = 0.5 * hole
         p0 = s1 + (s0 - reach)
