@@ -291,3 +291,22 @@ def test_print_summary_sums_the_print_times(demo, tmp_path):
     body = [ln.split(" | ") for ln in text.splitlines() if ln.startswith("| ") and "print/" in ln]
     assert len(body) == len(printed) and all(c[-3] == "-" and c[-2] != "-" and c[-1] != "- |" for c in body)
     assert last(text).startswith("| **all** | | | | | | - |")
+
+
+@pytest.mark.slow   # five models built: 4 s
+def test_each_listed_wave_generator_has_its_clamps_rows():
+    """kit.wave_generators (examples/demo_five.toml): each type's clamp is what its part file holds, so
+    its own rows: a roller carrier's set screw M3 x 6 and its heat-set insert, a cam's or the
+    dual-disk's M3 x 5 and its nut; the inserts' common row keeps the drive's 22 and the iron counts
+    the carriers' two too, as many as the placements of all five types put in."""
+    model = build_model(load_config(ROOT / "examples" / "demo_five.toml"))
+    d = {r["item"]: r for r in bom(model)}
+    for t, m in model.by_type().items():
+        cl = m.housing.clamp
+        assert d[f"set screw M3 x {cl.length} ({t})"]["designation"] == f"ISO 4029 M3 x {cl.length}"
+        held = f"heat-set insert M3 ({t})" if cl.insert else f"hex nut M3 ({t})"
+        assert d[held]["qty"] == 1, (t, held)
+        assert (cl.insert is not None) == (m.wave_parts.kind == "rollers") and cl.engaged >= (4.5 if cl.insert else 2.4)
+    assert "hex nut M3" not in d and d["heat-set insert M3"]["qty"] == 22
+    clamp_inserts = sum(1 for m in model.by_type().values() for f in fasteners(m, 0.0) if f.name == "clamp_insert")
+    assert clamp_inserts == 2 and f"{22 + clamp_inserts} M3 heat-set inserts" in d["soldering iron"]["use"]

@@ -404,17 +404,28 @@ def _clamp_insert(m) -> int:
     return 1 if cl is not None and cl.insert is not None and cl.screw == m.housing.load_screw else 0
 
 
+def _one_type(m) -> bool:
+    """One wave generator type (else each listed type's clamp is in its own rows, _set_screw_rows)."""
+    return len(m.gear_set.wave_types) < 2
+
+
 def _nut_rows(m):
     # the cup's hub bolts go into inserts (_insert_rows): the clamp's nut is the kit's only nut
-    if not _clamp_nut(m):
+    if not (_one_type(m) and _clamp_nut(m)):
         return []
     return [_nut(m.screw.name, 1, "in the wave generator's clamp")]
 
 
 def _set_screw_rows(m):
+    # each listed wave generator type's clamp (kit.wave_generators): a roller carrier's insert and
+    # M3 x 6, a cam's nut and M3 x 5 are different rows to order
+    return by_type_rows(m, lambda mm, t: _clamp_rows(mm, t is None))
+
+
+def _clamp_rows(m, alone: bool):
     # the clamp's set screw, its length checked in generator.kit.clamp.clamp_dims: from the D-flat it
     # ends inside the part and engages the roller carrier's insert by 1.5 d, or passes the whole nut
-    # by 0.5 mm or more
+    # by 0.5 mm or more; with one type its nut or insert joins the nuts' or the inserts' row
     cl = m.housing.clamp
     if cl is None:
         return []
@@ -435,12 +446,12 @@ def _set_screw_rows(m):
                + f" (one ISO 4032 nut: {cl.engaged:g} mm, {cl.engaged / d:.2f} d)")
     out = [row("buy", f"set screw {cl.screw} x {cl.length}", 1, "hexagon socket set screw, cup point (DIN 916)",
                use, designation=f"ISO 4029 {cl.screw} x {cl.length}")]
-    if cl.insert is not None and not _clamp_insert(m):
+    if cl.insert is not None and not (alone and _clamp_insert(m)):
         ins = INSERT[cl.screw]
         out.append(row("buy", f"heat-set insert {cl.screw}", 1, f"brass, knurled, {ins[1]:g} mm long, for a {ins[0]:g} mm "
                        "printed hole", "in the wave generator's clamp boss (pressed in radially from the boss's face, "
                        "flush with it)", designation=f"heat-set insert {cl.screw} x {ins[1]:g}"))
-    if cl.insert is None and not _clamp_nut(m):
+    if cl.insert is None and not (alone and _clamp_nut(m)):
         out.append(_nut(cl.screw, 1, f"in the wave generator's clamp: the slot open at {where}'s "
                         f"{'top face' if not cl.pocket else 'end away from the motor'}"))
     return out
@@ -454,7 +465,7 @@ def _insert_rows(m):
     hb = next(s for s in hk.screws if s.use.startswith("flexspline hub"))
     engaged = min(hk.hub_insert[1], hb.length - hb.grip)
     # the hub bolts' inserts are the load face's (one size: printing.screw), so one row; the clamp's too
-    ci = _clamp_insert(m)
+    ci = _clamp_insert(m) if _one_type(m) else 0
     cl = hk.clamp
     clamp_use = (f", 1 in the wave generator's clamp boss (pressed in radially from the boss's face, flush with it; "
                  f"the set screw engages it {cl.engaged:g} mm, {cl.engaged / m.screw.diameter:.2f} d)") if ci else ""
