@@ -302,10 +302,15 @@ def test_what_carries_what_touches_and_turning_parts_run_free(drive, phase):
 ENGAGE = {"insert": 1.5, "printed": 1.5, "none": 1.5,
           "motor": (NEMA17["thread_depth"] - MOTOR_TIP) / SCREWS[NEMA17["screw"]].diameter}
 #: The fasteners whose thread is a nut's, each with why it is not 1.5 d: a nut's whole height m is
-#: what there is to engage (ISO 4032: m = 0.8 d for M3, as strong as its screw, ISO 898-2).
-NUT_EXCEPTIONS = {"set_screw": "the wave generator's clamp: its set screw through one ISO 4032 nut in the slot "
-                               "(0.8 d), a point's push on the D-flat, not a tensile joint; short of 1.5 d (a second "
-                               "nut in a longer slot would give 1.6 d: issue 17 item 5, still open)"}
+#: what there is to engage (ISO 4032: m = 0.8 d for M3, as strong as its screw, ISO 898-2). The
+#: roller carriers' clamp has a heat-set insert in its boss (1.58 d, ENGAGE["insert"]); the cams'
+#: and the dual-disk's set screw still sits 41 mm inside the cam (turned from its rim) or under the
+#: hub's journals (turned from a key pocket), where no soldering iron reaches to press an insert.
+NUT_EXCEPTIONS = {"set_screw": "the cams' and the dual-disk's clamp: its set screw through one ISO 4032 nut in "
+                               "the slot (0.8 d), a point's push on the D-flat, not a tensile joint; no insert can be "
+                               "pressed in that deep (issue 17 item 5, open for these types)"}
+#: The hardware kinds whose clamp takes a nut (NUT_EXCEPTIONS); the rollers' takes an insert.
+NUT_KINDS = ("cam", "disks")
 
 
 def _guide_name(name: str, fast: dict) -> str:
@@ -424,7 +429,8 @@ def test_every_fastener_seats_and_engages(drive):
         if f.thread:
             d = SCREWS[f.size].diameter
             # a thread in a nut is an exception the test names (NUT_EXCEPTIONS), never a silent pass
-            assert f.thread != "nut" or f.name in NUT_EXCEPTIONS, (drive["kind"], f.name, "a nut's 0.8 d, not 1.5 d")
+            assert f.thread != "nut" or (f.name in NUT_EXCEPTIONS and model.wave_parts.kind in NUT_KINDS), \
+                (drive["kind"], f.name, "a nut's 0.8 d, not 1.5 d")
             need = SCREWS[f.size].nut_height if f.thread == "nut" else ENGAGE[f.thread] * d
             lines.setdefault(f.name.rstrip("0123456789_"), f"  {f.name:16s} on {f.seat:16s} {g:.4f} mm; {f.thread:7s} "
                              f"{got['engaged']:.3f} mm engaged ({got['engaged'] / d:.2f} d, needs {need:.2f})")
@@ -663,11 +669,14 @@ def test_hardware_models_have_the_real_sizes(drive):
             assert np.ptp(v[:, 2]) == pytest.approx(sc.nut_height), name
             d1 = sc.diameter - 1.0825 * {"M2": 0.4, "M2.5": 0.45, "M3": 0.5, "M4": 0.7, "M5": 0.8}[sc.name]
             assert 0.5 * d1 <= r.min() + 1e-4 <= 0.5 * d1 + SAGITTA + 2e-4, name
-        elif name.startswith("insert_"):    # inside the printed hole's 24-gon, bore D1, the insert's length
+        elif name.startswith(("insert_", "clamp_insert_")):    # inside the printed hole's 24-gon, bore D1, the insert's length
             from generator.kit.housing import INSERT
-            size = name.removeprefix("insert_")
+            size = name.rpartition("_")[2]
             hole, length = INSERT[size]
-            assert r.max() == pytest.approx(0.5 * hole * math.cos(math.pi / 24), abs=1e-4), name
+            if name.startswith("clamp_"):   # the clamp's square hole: a corner on each side, within the square
+                assert r.max() == pytest.approx(0.5 * hole, abs=1e-4) and np.abs(v[:, :2]).max() == pytest.approx(0.5 * hole), name
+            else:
+                assert r.max() == pytest.approx(0.5 * hole * math.cos(math.pi / 24), abs=1e-4), name
             assert np.ptp(v[:, 2]) == pytest.approx(length), name
         elif name == "nema17":
             assert np.ptp(v[:, 0]) == pytest.approx(NEMA17["body"]) and v[:, 2].min() == -NEMA17["pilot_height"]
@@ -758,3 +767,34 @@ def test_placements_command_errors_are_one_line(capsys):
     code, out, err = run_cli(capsys, "placements", str(DEMO))
     rows = out.splitlines()[3:]
     assert code == 0 and [r.split()[0] for r in rows] == [p["name"] for p in placements(build_model(load_config(DEMO)))]
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="issue 17 item 3, open: standing motor down the spacer drops the 0.5 mm "
+                   "running gap onto the turning wave generator; only its foot on the cup hub (the other way) and "
+                   "its spigot's clearance fit locate it (measured and printed here)")
+def test_the_spacer_is_held_on_a_surface_both_ways(drive):
+    """The spacer turns with the cup: held axially on a surface in any orientation means a face of
+    something that turns with the cup within 0.05 mm on both sides of it along the axis. Measured on
+    the placed meshes at 0 deg: the spacer moved 0.05 mm down (away from the motor) and up (towards
+    it), and what it then overlaps; its free travel up, to the first part it meets, by bisection."""
+    sol, _ = report(drive, 0.0)
+    poses = _poses(drive)
+    sp = sol["spacer"]
+    pieces = {n: (m if isinstance(m, list) else [m]) for n, m in sol.items() if n != "spacer"}  # (the cup: 3 pieces)
+    near = [n for n, ms in pieces.items() if min(sp.min_gap(m, 1.0) for m in ms) < 1.0]
+
+    def hits(dz):
+        s = sp.translate([0.0, 0.0, dz])
+        return [n for n in near if sum((s ^ m).volume() for m in pieces[n]) > 1e-4]
+
+    down, up = hits(-0.05), hits(0.05)
+    lo, hi = 0.0, 1.0          # the free travel up (towards the motor) to the first contact
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if hits(mid) else (mid, hi)
+    first = hits(hi)
+    print(f"\n{drive['kind']}: the spacer 0.05 mm down meets {down}, 0.05 mm up {up}; it travels {lo:.3f} mm up "
+          f"to {first} ({'turning against it' if any(_turns_against(poses, 'spacer', n) for n in first) else 'with it'})")
+    held = [n for n in down + up if not _turns_against(poses, "spacer", n)]
+    assert any(not _turns_against(poses, "spacer", n) for n in down), (drive["kind"], down)
+    assert any(not _turns_against(poses, "spacer", n) for n in up), (drive["kind"], up, lo, first, held)
