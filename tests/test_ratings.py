@@ -120,6 +120,65 @@ def test_progressive_skip_closed_form():
     assert R.ratcheting_torque(wound) == pytest.approx(45.0, rel=1e-6)
 
 
+def test_running_skip_closed_form():
+    """The running skip (rate.running_skip) against the two-tooth contact by hand: F = (s/3, s/3) (depths 3 and
+    10: no tooth skips on the way). Edge 0, room 0.5 mm, pushed back 0.3 mm per N of each tooth's force: it
+    lands on the tip at 0.5 = s - 0.3 (2 s / 3), s = 0.625 mm, T = 2 r_p (2 s / 3) = 8.333 N mm. Edge 1, room
+    2 mm, no push-back: s = 2, T = 26.67 N mm. The lower, edge 0, is the drive's. A room below the first
+    contact's slide is a tip contact from the first load (0 N mm); one beyond a pitch of slide, none (inf)."""
+    import numpy as np
+    mc = dataclasses.replace(_two_teeth(3.0, 10.0), entry_room=np.array([0.5, 2.0]), entry_theta=np.array([-1.0, 1.0]),
+                             C_entry=np.array([[0.3, 0.3], [0.0, 0.0]]), pitch=50.0)
+    run = R.running_skip(mc)
+    assert run["edge"] == 0 and run["slide"] == pytest.approx(0.625, rel=1e-6)
+    assert run["torque"] == pytest.approx(2 * 10.0 * 2 * 0.625 / 3, rel=1e-6)
+    assert run["per_edge"][1][0] == pytest.approx(2 * 10.0 * 2 * 2.0 / 3, rel=1e-6)
+    assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([-0.1, 2.0])))["torque"] == 0.0
+    assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([100.0, 100.0])))["torque"] == math.inf
+
+
+def test_entry_room_on_the_outlines():
+    """entry_geometry's room (the loaded flank's backlash of the shallowest entering teeth, extrapolated to depth 0)
+    against the placed outlines: the tooth entering at the -theta edge of csf17_ratio50, its wave generator phase
+    bisected to where its tip corners just cross the CS tip circle, turned on the centre towards its loaded flank
+    until its sampled outline (teeth_outline) first overlaps the circular spline's (cs.outline, point-in-polygon
+    both ways). The shift at the CS tip circle equals the meshing analysis's backlash there within 0.1 um, and the
+    extrapolated room is within 2 % of it (measured 24.24 um and 24.10 um, 0.6 %)."""
+    import numpy as np
+    from matplotlib.path import Path as MPath
+    from generator.analysis.meshing import mesh_state
+    d = design_of(load_config("examples/csf17_ratio50.toml")).check()
+    gs, cs = d.gs, d.circular_spline
+    ent = R.entry_geometry(gs, cs)
+    st0 = mesh_state(gs, 0.0, cs)
+    k = int(np.argmin(np.abs(np.angle(np.exp(1j * (st0.theta - ent["theta"][0]))))))
+    step = 360.0 / gs.z1
+    lo, hi = -step, 0.0              # turning on, the teeth at the -theta edge leave: engaged at lo, not at hi
+    assert np.isfinite(mesh_state(gs, lo, cs).depth[k]) and not np.isfinite(mesh_state(gs, hi, cs).depth[k])
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if np.isfinite(mesh_state(gs, mid, cs).depth[k]) else (lo, mid)
+    st = mesh_state(gs, lo, cs)
+    assert st.depth[k] < 1e-6
+    tooth, hole = st.teeth_outline(400)[k], cs.outline()
+    r_t = cs.tip_radius
+    hole_path = MPath(hole)
+
+    def overlaps(shift):
+        a = -shift / r_t
+        c, s_ = math.cos(a), math.sin(a)
+        T = tooth @ np.array([[c, s_], [-s_, c]])
+        out = ~hole_path.contains_points(T) & (np.hypot(T[:, 0], T[:, 1]) > r_t - 0.5 * gs.module)
+        return bool(out.any() or MPath(T).contains_points(hole).any())
+    a, b = 0.0, 0.5 * gs.module
+    assert not overlaps(a) and overlaps(b)
+    for _ in range(40):
+        m = 0.5 * (a + b)
+        a, b = (a, m) if overlaps(m) else (m, b)
+    assert a == pytest.approx(st.backlash[k, 0], abs=1e-4)
+    assert ent["room"][0] == pytest.approx(a, rel=0.02)
+
+
 def test_pressure_angle_on_the_placed_teeth(small):
     """contact_tangent (the profile's alpha at the contact radius in the tooth's own frame, plus the tooth's tilt
     lambda) against the slope of the placed, tilted tooth outline (teeth_outline, the assembled frame) where it
@@ -209,6 +268,25 @@ def test_wave_compliance_secant():
     assert bs.deflection(800.0) / bs.deflection(100.0) == pytest.approx(8 ** (2 / 3), rel=1e-9)
     wc = R.WaveCompliance(bs, 1.0, 1.0, 10.0, False)
     assert wc.secant(1000.0) < wc.secant(10.0)
+
+
+@pytest.mark.slow   # the CSF-17-50 model, about 4 s
+def test_running_skip_brackets_the_catalogue():
+    """csf17_ratio50: the entering tooth's push-back probe (C_entry, the FE's tangential displacement at a tooth's
+    centre) read under the loaded teeth (C_probe) is C's own entry less its radial part (tan alpha_i R_ij: C is
+    work-conjugate to the tangential and radial load), within 6 % of C's largest for teeth 3 or more apart (measured
+    3.5 %), so its sign and scale are C's. And the two skips bracket the catalogue's 150 N m: the running onset
+    (an entering tooth's tip lands on the CS tooth's: measured 71.0 N m) below, the static skip (2148) above."""
+    import numpy as np
+    d = design_of(load_config("examples/csf17_ratio50.toml")).check()
+    mc = R.mechanics(d)
+    i, j = np.indices(mc.C.shape)
+    far = np.abs(i - j) >= 3
+    tangential = mc.C - (-mc.tan_alpha[:, None] * mc.R)
+    assert np.max(np.abs(mc.C_probe - tangential)[far]) < 0.06 * np.max(np.abs(mc.C))
+    run = R.running_skip(mc)
+    assert run["torque"] < 150e3 < R.ratcheting_torque(mc)
+    assert run["edge"] == 0 and mc.entry_room[0] < mc.entry_room[1]      # the loaded flank's small room at -theta
 
 
 # The catalogue anchors (Harmonic Drive CSF size 17, ratio 50): the issue asks for a factor of 2.

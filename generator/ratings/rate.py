@@ -96,6 +96,11 @@ class Mechanics:
     G_cs: np.ndarray = None       # CS root circle's outward displacement at tooth i per unit radial pair load j [mm/N] (FE)
     contact_radius: np.ndarray = None   # the contact's radius on the flexspline tooth, in its own frame [mm]
     pitch: float = math.inf       # the circular pitch 2 pi r_p / z1 [mm]: the slide of a whole tooth
+    # The running skip (entry_geometry, running_skip): per edge of the engagement zone (-theta, +theta)
+    entry_room: np.ndarray = None     # the entering tooth's room on the loaded flank at the CS tip circle [mm]
+    entry_theta: np.ndarray = None    # where it enters (its depth 0) [rad]
+    C_entry: np.ndarray = None        # (2, n): its push-back through the ring per unit pair load j [mm/N]
+    C_probe: np.ndarray = None        # (n, n): the same probe at the loaded teeth's centres (checked against C)
 
     def lobe_compliance(self, FR: float) -> float:
         """Secant radial compliance [mm/N] of what backs the lobe outside the FE tooth ring: the circular
@@ -195,6 +200,50 @@ def _probe_radial(model, U: np.ndarray, angles: np.ndarray, r: float) -> np.ndar
     k = len(angles)
     V = model.basis.probes(np.stack([r * np.cos(angles), r * np.sin(angles)])) @ U.reshape(len(U), -1)
     return V[:k] * np.cos(angles)[:, None] + V[k:] * np.sin(angles)[:, None]
+
+
+def _probe_tangential(model, U: np.ndarray, angles: np.ndarray, r: float) -> np.ndarray:
+    """Displacement [mm] of the FE field(s) U along -e_t (the tooth loads' tangential direction) at the
+    points (r, angles): (len(angles), columns)."""
+    k = len(angles)
+    V = model.basis.probes(np.stack([r * np.cos(angles), r * np.sin(angles)])) @ U.reshape(len(U), -1)
+    return V[:k] * np.sin(angles)[:, None] - V[k:] * np.cos(angles)[:, None]
+
+
+#: Wave generator phases over one tooth's passage sampled for the entering tooth (entry_geometry).
+ENTRY_PHASES = 9
+
+
+def entry_geometry(gs, cs, phases: int = ENTRY_PHASES) -> dict:
+    """The tooth entering the mesh at each edge of the engagement zone (-theta, +theta): its room on the
+    loaded flank (side 0) where its tip crosses the circular spline's tip circle, and where that is.
+
+    While the wave generator turns, a tooth enters the zone at an edge: its tip corners cross the CS tip
+    circle (depth 0). The meshing analysis's backlash of a tooth of small depth d is the gap along the
+    circle between the flanks over that depth, from the CS tip circle to the FS tip corner: as d -> 0 it is
+    the distance along the CS tip circle from the FS tooth's tip corner to the CS tooth's tip corner. A ring
+    wound on by more than that as the tooth arrives puts its tip corner over the CS tooth's tip instead of
+    into its space. Over one tooth's passage (``phases`` wave generator angles over 360/z1 deg) the engaged
+    teeth of the smallest depths at each edge give (depth, backlash); the line through the three shallowest,
+    at depth 0, is the room (the gap changes smoothly along the tooth's path: docs/ratings.md, round 4).
+
+    Returns ``{"room": [mm] (2,), "theta": [rad] (2,), "samples": per edge the (depth, backlash) used}``.
+    """
+    pts = {-1: [], 1: []}
+    for ph in np.linspace(0.0, 360.0 / gs.z1, phases, endpoint=False):
+        st = mesh_state(gs, ph, cs)
+        rel = np.angle(np.exp(1j * (st.theta - st.phase)))
+        for i in np.flatnonzero(st.engaged & (np.abs(rel) < 0.5 * math.pi)):
+            pts[1 if rel[i] > 0 else -1].append((st.depth[i], st.backlash[i, 0], rel[i]))
+    room, theta, samples = [], [], []
+    for side in (-1, 1):
+        a = np.array(sorted(pts[side]))[:3]
+        fit = np.polyfit(a[:, 0], a[:, 1], 1) if len(a) >= 2 else np.array([0.0, a[0, 1]])
+        tfit = np.polyfit(a[:, 0], a[:, 2], 1) if len(a) >= 2 else np.array([0.0, a[0, 2]])
+        room.append(float(fit[1]))
+        theta.append(float(tfit[1]))
+        samples.append(a[:, :2].tolist())
+    return {"room": np.array(room), "theta": np.array(theta), "samples": samples}
 
 
 def mechanics(design, level: int = RATING_LEVEL) -> Mechanics:
@@ -298,9 +347,17 @@ def mechanics(design, level: int = RATING_LEVEL) -> Mechanics:
     pre = model.support_reactions(lambda a: curve.wave.w(np.mod(a, 2 * math.pi)) - (r_in - model.r_in))
     wg = wave_compliance(design, float(np.max(pre)), r_in)
     depths = np.nan_to_num(state.depth[sel], nan=0.0)
+    # The running skip (docs/ratings.md, round 4): the tooth entering the mesh at each edge of the zone and
+    # how far the loaded teeth push it back, unloaded, through the ring: the tangential displacement along
+    # the loads' direction (-e_t) at its FE tooth's centre on the pitch circle, per unit pair load j.
+    ent = entry_geometry(gs, design.circular_spline)
+    fe_e = 2 * math.pi * np.round(ent["theta"] * z1 / (2 * math.pi)) / z1
+    C_entry = _probe_tangential(model, U, fe_e, r_p)
+    # the same probe under the loaded teeth: away from a load's own dent it reads C's entries (a test)
+    C_probe = _probe_tangential(model, U, ftheta, r_p)
     return Mechanics(gs, E, nu, r_m, t, r_in, r_p, b, sel, ftheta, gap, tan_a, 0.5 * (C + C.T), R0, k_pair,
                      k_cup, cs_c, depth, play, mesh.t.shape[1], float(np.max(pre)), wg,
-                     depths, Rm, G_cs, rho_c, 2 * math.pi * r_p / z1)
+                     depths, Rm, G_cs, rho_c, 2 * math.pi * r_p / z1, ent["room"], ent["theta"], C_entry, C_probe)
 
 
 def wave_compliance(design, preload: float, r_in: float) -> WaveCompliance:
@@ -532,6 +589,72 @@ def skip_path(mc: Mechanics, rtol: float = 1e-4) -> list[dict]:
     return path
 
 
+def running_skip(mc: Mechanics) -> dict:
+    """The running skip: the torque [N mm] at which a tooth entering the mesh lands on the circular
+    spline's tooth tip instead of in its space (docs/ratings.md, round 4).
+
+    In a running drive every tooth enters the zone at an edge, unloaded, carried by the wound-up ring:
+    at a slide s (the tooth ring's turn at the pitch circle) it has moved towards the CS tooth on its
+    loaded flank by s - sum_j C_entry[e, j] F_j(s), the ring's own give under the loaded teeth's forces
+    taken off (FE). It enters its space while that is less than its room (entry_geometry); at
+    s - C_entry F(s) = room it lands on the tip. Per edge, the first such s (stepping up from the first
+    contact as slide_for does, then bisection); the drive skips at the lower of the two edges' torques (the
+    drive runs and is loaded both ways, and one of the two edges is the entering one). No slide up to a
+    pitch: no running skip (math.inf). Returns ``{"torque", "edge" (0: -theta, 1: +theta), "slide",
+    "per_edge": [(torque, slide), ...]}``.
+    """
+    if mc.entry_room is None:
+        return {"torque": math.inf, "edge": None, "slide": None, "per_edge": []}
+    s0 = float(np.min(mc.gap))
+    s_end = s0 + min(mc.pitch, _SLIDE_LIMIT)
+    per = []
+    for e in range(len(mc.entry_room)):
+        def short(s):
+            F = tooth_forces(mc, s)
+            return mc.entry_room[e] - (s - float(mc.C_entry[e] @ F)), F
+        if short(s0)[0] <= 0:      # no room even unloaded (the meshing check's interference)
+            per.append((0.0, s0))
+            continue
+        step = 1e-4 * max(mc.depth, 1e-3)
+        cap = max(mc.depth, 1e-3) / 32
+        lo, hi = s0, s0 + step
+        while short(hi)[0] > 0:
+            if hi >= s_end:
+                break
+            step = min(2 * step, cap)
+            lo, hi = hi, min(hi + step, s_end)
+        if short(hi)[0] > 0:
+            per.append((math.inf, None))
+            continue
+        while hi - lo > 1e-7 * max(hi, 1e-3):
+            mid = 0.5 * (lo + hi)
+            if short(mid)[0] > 0:
+                lo = mid
+            else:
+                hi = mid
+        per.append((torque_of(mc, tooth_forces(mc, hi)), hi))
+    e = int(np.argmin([p[0] for p in per]))
+    return {"torque": per[e][0], "edge": e, "slide": per[e][1], "per_edge": per}
+
+
+def running_text(mc: Mechanics, run: dict) -> str:
+    """The running skip's row text: which edge, its room and slide, and that it is a lower bound."""
+    if run["edge"] is None:
+        return "no entering tooth in the model"
+    e = run["edge"]
+    edge = f"{math.degrees(mc.entry_theta[e]):+.1f} deg"
+    room = mc.entry_room[e]
+    if run["slide"] is None or not math.isfinite(run["torque"]):
+        return f"no entering tooth lands on a tip within a pitch of slide (room {room * 1e3:.1f} um at {edge})"
+    if run["torque"] <= 0:
+        return (f"the tooth entering at {edge} has {room * 1e3:.1f} um of room on its loaded flank, less than the "
+                f"{float(np.min(mc.gap)) * 1e3:.1f} um slide of the first contact: its tip meets the CS tooth's tip "
+                f"from the first load (a lower bound; the static skip above bounds the ratcheting from above)")
+    return (f"the tooth entering at {edge} lands on the CS tooth's tip: the ring wound on by "
+            f"{run['slide'] * 1e3:.1f} um against its {room * 1e3:.1f} um of room (a lower bound of the "
+            f"running ratcheting torque, the static skip above the upper)")
+
+
 def ratcheting_torque(mc: Mechanics) -> float:
     """Output torque [N mm] the teeth carry at most along the progressive skip (:func:`skip_path`) until
     the skip has run to the major axis or the ring has wound a whole pitch on: the largest torque at the
@@ -697,6 +820,7 @@ def rate(design, torque: float | None = None, speed_rpm: float = SPEED_RPM, life
     gs = design.gs
     mc = mechanics(design, level)
     t_r = ratcheting_torque(mc)
+    run = running_skip(mc)
     t_b = buckling_torque(design)
     t_f = rated_torque(mc, design, life_h, speed_rpm)
     T = t_f if torque is None else torque * 1e3
@@ -712,8 +836,11 @@ def rate(design, torque: float | None = None, speed_rpm: float = SPEED_RPM, life
     name = min(limits, key=limits.get)
     rows = [
         {"row": "ratcheting torque", "value": t_r / 1e3, "unit": "N m",
-         "limit": f"the progressive skip: each of {len(mc.gap)} teeth pushed out of its own engagement depth "
-                  f"(FE ring, CS ring, bearings) until it reaches the major axis ({mc.depth:.3f} mm there)"},
+         "limit": f"the progressive skip at rest: each of {len(mc.gap)} teeth pushed out of its own engagement depth "
+                  f"(FE ring, CS ring, bearings) until it reaches the major axis ({mc.depth:.3f} mm there); "
+                  f"an upper bound of the running drive's"},
+        {"row": "running skip onset", "value": None if run["edge"] is None else run["torque"] / 1e3, "unit": "N m",
+         "limit": running_text(mc, run)},
         {"row": "buckling torque", "value": t_b / 1e3, "unit": "N m",
          "limit": "torsional buckling of the cup (Donnell; Timoshenko & Gere 11.12)"},
         {"row": "rated torque", "value": t_f / 1e3, "unit": "N m",
