@@ -293,9 +293,13 @@ def test_running_skip_brackets_the_catalogue():
 # MEASURED (docs/ratings.md, round 3: each tooth against its own depth, the pressure angle in the tooth's
 # frame, the circular spline by FE): ratcheting 2148 N m (14 x 150), K1 2.63e4 (3.2 x 0.81e4), buckling 515
 # (1.6 x 330). At 150 N m the tooth at the axis is pushed out 29 um of its 670 um depth: the in-plane radial
-# path is ~20x too stiff to skip there. Strict, so the test fails as soon as the model lands within the factor.
+# path is ~20x too stiff to skip there. Round 4: the running skip onset (a tooth entering on the wound-up ring
+# lands on the CS tooth's tip) is 71.0 N m (0.47x; ratios 80 and 100: 0.29x, 0.34x), a lower bound that the
+# row below the static skip reports; K1 at the catalogue's own T1 = 3.9 N m is 2.43e4 (3.0x). Strict, so the
+# test fails as soon as the model lands within the factor.
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="ratcheting 14x, K1 3.2x the CSF-17-50 catalogue (docs/ratings.md, round 3)")
+@pytest.mark.xfail(strict=True, reason="ratcheting: static skip 14x, running onset 0.47x; K1 3.2x the CSF-17-50 "
+                                       "catalogue (docs/ratings.md, rounds 3 and 4)")
 def test_catalogue_factor_two():
     d = design_of(load_config("examples/csf17_ratio50.toml")).check()
     r = R.rate(d, curve_points=2)

@@ -237,6 +237,11 @@ def entry_geometry(gs, cs, phases: int = ENTRY_PHASES) -> dict:
             pts[1 if rel[i] > 0 else -1].append((st.depth[i], st.backlash[i, 0], rel[i]))
     room, theta, samples = [], [], []
     for side in (-1, 1):
+        if not pts[side]:          # no tooth engaged on that side: nothing enters there to land on a tip
+            room.append(math.inf)
+            theta.append(side * 0.25 * math.pi)
+            samples.append([])
+            continue
         a = np.array(sorted(pts[side]))[:3]
         fit = np.polyfit(a[:, 0], a[:, 1], 1) if len(a) >= 2 else np.array([0.0, a[0, 1]])
         tfit = np.polyfit(a[:, 0], a[:, 2], 1) if len(a) >= 2 else np.array([0.0, a[0, 2]])

@@ -11,8 +11,9 @@ _RENAMED = {"wave_generator_bearing_L10": "bearing_life"}
 
 #: The warning above the table: what the model is checked against, and where it misses.
 CAVEAT = ("the model is checked against the thin ring and by refinement; against the Harmonic Drive CSF-17 "
-          "catalogue it over-predicts the ratcheting torque 8-14x and K1 3.2x (the in-plane model's radial path is "
-          "far stiffer than what skips a real drive): read docs/ratings.md before relying on these figures")
+          "catalogue its static skip over-predicts the ratcheting torque 8-14x and its running skip onset "
+          "under-predicts it 2-3.5x (the two bracket the catalogue's), and K1 is 3.2x too stiff: read "
+          "docs/ratings.md before relying on these figures")
 
 
 def measured_key(row: str) -> str:
