@@ -125,7 +125,8 @@ def test_running_skip_closed_form():
     10: no tooth skips on the way). Edge 0, room 0.5 mm, pushed back 0.3 mm per N of each tooth's force: it
     lands on the tip at 0.5 = s - 0.3 (2 s / 3), s = 0.625 mm, T = 2 r_p (2 s / 3) = 8.333 N mm. Edge 1, room
     2 mm, no push-back: s = 2, T = 26.67 N mm. The lower, edge 0, is the drive's. A room below the first
-    contact's slide is a tip contact from the first load (0 N mm); one beyond a pitch of slide, none (inf)."""
+    contact's slide is a tip contact from the first load (0 N mm); one beyond a pitch of slide, or beyond the static
+    skip's end, none (inf)."""
     import numpy as np
     mc = dataclasses.replace(_two_teeth(3.0, 10.0), entry_room=np.array([0.5, 2.0]), entry_theta=np.array([-1.0, 1.0]),
                              C_entry=np.array([[0.3, 0.3], [0.0, 0.0]]), pitch=50.0)
@@ -135,6 +136,10 @@ def test_running_skip_closed_form():
     assert run["per_edge"][1][0] == pytest.approx(2 * 10.0 * 2 * 2.0 / 3, rel=1e-6)
     assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([-0.1, 2.0])))["torque"] == 0.0
     assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([100.0, 100.0])))["torque"] == math.inf
+    # the static skip ends the path at s = 9 (tooth 1, at the axis, reaches its depth 3 at F = 3): a landing
+    # beyond it (here a path ended at 0.5 mm) is no skip of a loaded drive
+    assert R.running_skip(mc)["per_edge"][1][1] < 9.0
+    assert R.running_skip(mc, s_max=0.5)["torque"] == math.inf
 
 
 def test_entry_room_on_the_outlines():

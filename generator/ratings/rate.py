@@ -594,7 +594,7 @@ def skip_path(mc: Mechanics, rtol: float = 1e-4) -> list[dict]:
     return path
 
 
-def running_skip(mc: Mechanics) -> dict:
+def running_skip(mc: Mechanics, s_max: float | None = None) -> dict:
     """The running skip: the torque [N mm] at which a tooth entering the mesh lands on the circular
     spline's tooth tip instead of in its space (docs/ratings.md, round 4).
 
@@ -605,13 +605,18 @@ def running_skip(mc: Mechanics) -> dict:
     s - C_entry F(s) = room it lands on the tip. Per edge, the first such s (stepping up from the first
     contact as slide_for does, then bisection); the drive skips at the lower of the two edges' torques (the
     drive runs and is loaded both ways, and one of the two edges is the entering one). No slide up to a
-    pitch: no running skip (math.inf). Returns ``{"torque", "edge" (0: -theta, 1: +theta), "slide",
+    pitch, or before the static skip has ended the path (``s_max``, the slide of skip_path's last entry: beyond
+    it the teeth carry nothing, and a tooth landing there is no skip of a loaded drive): no running skip
+    (math.inf). Returns ``{"torque", "edge" (0: -theta, 1: +theta), "slide",
     "per_edge": [(torque, slide), ...]}``.
     """
     if mc.entry_room is None:
         return {"torque": math.inf, "edge": None, "slide": None, "per_edge": []}
     s0 = float(np.min(mc.gap))
-    s_end = s0 + min(mc.pitch, _SLIDE_LIMIT)
+    if s_max is None:
+        path = skip_path(mc)
+        s_max = path[-1]["slide"] if path else math.inf
+    s_end = min(s0 + min(mc.pitch, _SLIDE_LIMIT), s_max)
     per = []
     for e in range(len(mc.entry_room)):
         def short(s):
@@ -824,8 +829,9 @@ def rate(design, torque: float | None = None, speed_rpm: float = SPEED_RPM, life
     """
     gs = design.gs
     mc = mechanics(design, level)
-    t_r = ratcheting_torque(mc)
-    run = running_skip(mc)
+    path = skip_path(mc)
+    t_r = max((p["torque"] for p in path), default=0.0)      # ratcheting_torque(mc), its path kept
+    run = running_skip(mc, path[-1]["slide"] if path else math.inf)
     t_b = buckling_torque(design)
     t_f = rated_torque(mc, design, life_h, speed_rpm)
     T = t_f if torque is None else torque * 1e3
