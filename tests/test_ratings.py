@@ -216,6 +216,59 @@ def test_pressure_angle_on_the_placed_teeth(small):
     assert checked >= 6
 
 
+def test_tooth_loads_on_the_gap_flank(small, monkeypatch):
+    """The FE's tooth loads act on the flank whose gaps the contact closes: the meshing analysis's side 0, facing
+    -theta. Read from the placed, tilted outlines (teeth_outline): at each loaded tooth's contact radius on its
+    side-0 flank, the normal pointing into the tooth (found by point-in-polygon, not by the convention) is the
+    direction the circular spline pushes it. Every FE load (recorded from RingModel.point_force as mechanics()
+    applies it) must sit on its FE tooth's -theta side and point within 4 deg of that normal, each in the frame
+    of its own tooth (measured: within 1.3 deg; the mirrored flank, +theta pushed towards -theta, 116-147 deg off)."""
+    import numpy as np
+    from matplotlib.path import Path as MPath
+    from generator.analysis.meshing import mesh_state
+    from generator.ratings import fe
+    d = small.check()
+    calls = []
+    orig = fe.RingModel.point_force
+
+    def spy(self, nodes, force):
+        calls.append((self.mesh.p[:, np.atleast_1d(nodes)].mean(axis=1), np.asarray(force, float)))
+        return orig(self, nodes, force)
+    monkeypatch.setattr(fe.RingModel, "point_force", spy)
+    mc = R.mechanics(d, CHECK_LEVEL)
+    monkeypatch.undo()
+    st = mesh_state(d.gs, 0.0, d.circular_spline)
+    out, pl = st.teeth_outline(400), st.placement()
+    checked = 0
+    for k, i in enumerate(mc.teeth):
+        a = mc.theta[k]
+        near = [c for c in calls if abs(np.angle(np.exp(1j * (math.atan2(c[0][1], c[0][0]) - a)))) < math.pi / d.gs.z1]
+        assert len(near) == 1, (k, len(near))
+        P, f = near[0]
+        assert np.angle(np.exp(1j * (math.atan2(P[1], P[0]) - a))) < 0, "the load is not on the tooth's -theta flank"
+        et, er = np.array([-math.sin(a), math.cos(a)]), np.array([math.cos(a), math.sin(a)])
+        fe_dir = math.atan2(f @ er, f @ et)
+        pts, root = out[i], pl.root[i]
+        rc = st.min_radius[i, 0]
+        if rc > st.tip_r[i] - 0.05 * d.gs.module:
+            continue          # contact at the tip corner: no flank normal
+        a0 = st.theta[i] + st.lam[i] - 0.5 * math.pi
+        side0 = np.cos(a0) * (pts[:, 0] - root[0]) + np.sin(a0) * (pts[:, 1] - root[1]) > 0
+        r = np.hypot(pts[:, 0], pts[:, 1])
+        tooth = MPath(pts)
+        for j in np.flatnonzero(side0[:-1] & side0[1:] & ((r[:-1] - rc) * (r[1:] - rc) <= 0)):
+            dv, mid = pts[j + 1] - pts[j], 0.5 * (pts[j] + pts[j + 1])
+            n = np.array([-dv[1], dv[0]]) / np.linalg.norm(dv)
+            if not tooth.contains_point(mid + 1e-3 * d.gs.module * n):
+                n = -n                       # into the tooth: the circular spline's push on it
+            er_c = mid / np.linalg.norm(mid)
+            et_c = np.array([-er_c[1], er_c[0]])
+            placed = math.atan2(n @ er_c, n @ et_c)
+            assert abs(math.degrees(np.angle(np.exp(1j * (fe_dir - placed))))) < 4.0, (k, fe_dir, placed)
+            checked += 1
+    assert checked >= 6
+
+
 def test_refinement_converges(small):
     """Three levels; from the chosen one to the next the ratcheting torque moves by under 2 % (measured 0.5 %:
     61.0 / 60.7 / 60.8 N m), and a tooth's tangential compliance (K1's) by under 3 % (measured 2.2 %; 1.8x

@@ -203,11 +203,44 @@ def _probe_radial(model, U: np.ndarray, angles: np.ndarray, r: float) -> np.ndar
 
 
 def _probe_tangential(model, U: np.ndarray, angles: np.ndarray, r: float) -> np.ndarray:
-    """Displacement [mm] of the FE field(s) U along -e_t (the tooth loads' tangential direction) at the
-    points (r, angles): (len(angles), columns)."""
+    """Displacement [mm] of the FE field(s) U along the tooth loads' tangential direction, -LOADED_FACING e_t
+    (:func:`flank_force`), at the points (r, angles): (len(angles), columns)."""
     k = len(angles)
     V = model.basis.probes(np.stack([r * np.cos(angles), r * np.sin(angles)])) @ U.reshape(len(U), -1)
-    return V[:k] * np.sin(angles)[:, None] - V[k:] * np.cos(angles)[:, None]
+    return -LOADED_FACING * (-V[:k] * np.sin(angles)[:, None] + V[k:] * np.cos(angles)[:, None])
+
+
+#: The loaded flank of a flexspline tooth: the meshing analysis's side 0 (MeshState: "the right flank, towards
+#: smaller theta"), the flank whose gaps (backlash[:, 0]), pressure angle and tilt (contact_tangent) the contact
+#: problem uses. It faces -theta (LOADED_FACING = -1): the slide turns the tooth ring towards -theta against the
+#: circular spline and closes those gaps, and the CS tooth pushes the flank back, towards +theta and inwards.
+#: mechanics() and stress.py load the FE through flank_nodes and flank_force, so both take it from here
+#: (tests/test_ratings.py::test_tooth_loads_on_the_gap_flank checks it on the placed outlines).
+LOADED_SIDE, LOADED_FACING = 0, -1
+
+
+def flank_nodes(mesh, r_p: float, m: float, z1: int):
+    """The loaded flank's boundary vertices near the pitch circle (|r - r_p| <= 0.3 m) of the undeformed FE
+    tooth centred at an angle: a function angle [rad] -> vertex indices (the LOADED_FACING half of the tooth,
+    within half a pitch of its centre)."""
+    bn = mesh.boundary_nodes()
+    pb = mesh.p[:, bn]
+    rb = np.hypot(pb[0], pb[1])
+    ab = np.arctan2(pb[1], pb[0])
+    band = np.abs(rb - r_p) <= 0.3 * m
+
+    def nodes(angle):
+        d = LOADED_FACING * np.angle(np.exp(1j * (ab - angle)))
+        return bn[band & (d > 0) & (d < math.pi / z1)]
+    return nodes
+
+
+def flank_force(angle: float, tan_a: float) -> np.ndarray:
+    """The circular spline's push on the loaded flank of the tooth at `angle`, per newton of its tangential part
+    (global x, y): -LOADED_FACING e_t, and tan(alpha) inwards (-e_r)."""
+    et = np.array([-math.sin(angle), math.cos(angle)])
+    er = np.array([math.cos(angle), math.sin(angle)])
+    return -LOADED_FACING * et - tan_a * er
 
 
 #: Wave generator phases over one tooth's passage sampled for the entering tooth (entry_geometry).
@@ -288,17 +321,7 @@ def mechanics(design, level: int = RATING_LEVEL) -> Mechanics:
     # Flank vertices near the pitch circle, per FE tooth k (undeformed, at 2 pi k / z1). (A consistent P2
     # traction on the flank facets gave the same ratcheting torque within 0.6 % at levels 2-4, at a third
     # more of the model's time: docs/ratings.md.)
-    bn = mesh.boundary_nodes()
-    pb = mesh.p[:, bn]
-    rb = np.hypot(pb[0], pb[1])
-    ab = np.arctan2(pb[1], pb[0])
-    band = np.abs(rb - r_p) <= 0.3 * m
-
-    def flank_nodes(angle):
-        d = np.angle(np.exp(1j * (ab - angle)))
-        ok = band & (d > 0) & (d < math.pi / z1)
-        return bn[ok]
-
+    loaded_nodes = flank_nodes(mesh, r_p, m, z1)
     ftheta = 2 * math.pi * np.round(state.theta[sel] * z1 / (2 * math.pi)) / z1   # the FE tooth of each
     n = len(sel)
     unit_shear = model.shear_flow(1.0)          # the reaction of a unit torque (N mm)
@@ -315,10 +338,8 @@ def mechanics(design, level: int = RATING_LEVEL) -> Mechanics:
     for j in range(n):
         f = np.zeros(model.ndofs)
         for a in (ftheta[j], ftheta[j] + math.pi):
-            # the CS pushes the tooth's +theta flank back (-theta) and inwards (-r)
-            et = np.array([-math.sin(a), math.cos(a)])
-            er = np.array([math.cos(a), math.sin(a)])
-            f += model.point_force(flank_nodes(a), -et - tan_a[j] * er)
+            # the CS pushes the tooth's loaded flank (side 0, facing -theta) back (+theta) and inwards (-r)
+            f += model.point_force(loaded_nodes(a), flank_force(a, tan_a[j]))
         # the torque these loads exert, exactly (P2 reproduces x and y, so sum x f_y - y f_x is the
         # traction's moment; their points are near, not on, the pitch circle)
         T = moment(f) * b
@@ -354,7 +375,8 @@ def mechanics(design, level: int = RATING_LEVEL) -> Mechanics:
     depths = np.nan_to_num(state.depth[sel], nan=0.0)
     # The running skip (docs/ratings.md, round 4): the tooth entering the mesh at each edge of the zone and
     # how far the loaded teeth push it back, unloaded, through the ring: the tangential displacement along
-    # the loads' direction (-e_t) at its FE tooth's centre on the pitch circle, per unit pair load j.
+    # the loads' tangential direction (+e_t, flank_force) at its FE tooth's centre on the pitch circle, per
+    # unit pair load j.
     ent = entry_geometry(gs, design.circular_spline)
     fe_e = 2 * math.pi * np.round(ent["theta"] * z1 / (2 * math.pi)) / z1
     C_entry = _probe_tangential(model, U, fe_e, r_p)

@@ -2,8 +2,8 @@
 
 The same mesh, elements, supports and tooth loads as :func:`generator.ratings.rate.mechanics`
 (the tooth forces from its contact solution, :func:`generator.ratings.rate.tooth_forces`), summed
-into one load case: every loaded tooth's force F_j on its flank (tangential 1, radial tan alpha_j
-inwards) and on its mirror at theta + pi, the cup's shear flow that reacts their torque, and the wave
+into one load case: every loaded tooth's force F_j on its loaded flank (rate.flank_nodes, rate.flank_force:
+tangential 1, radial tan alpha_j inwards) and on its mirror at theta + pi, the cup's shear flow that reacts their torque, and the wave
 generator's deformation (its supports pushed out to w(theta), as the preload). The analysis is
 linear about the circle (docs/ratings.md), so the picture is the linear superposition of the two.
 
@@ -57,21 +57,14 @@ def tooth_ring_stress(design, torque_nmm: float, level: int = RATING_LEVEL, mc=N
     mesh = ring_mesh(r_in, r_f - 1e-3 * t, R.ring_outline(prof, z1), h, min(h, 0.9 * m / level))
     model = ring_model(mesh, r_in, mc.r_m, mc.width, E, R.POISSON[mat], R.wave_supports(gs, curve))
     F = R.tooth_forces(mc, R.slide_for(mc, torque_nmm)) if torque_nmm > 0 else np.zeros(len(mc.gap))
-    # the loaded flanks' vertices near the pitch circle, as rate.mechanics loads them
-    bn = mesh.boundary_nodes()
-    pb = mesh.p[:, bn]
-    rb, ab = np.hypot(pb[0], pb[1]), np.arctan2(pb[1], pb[0])
-    band = np.abs(rb - mc.r_p) <= 0.3 * m
+    # the loaded flanks' vertices near the pitch circle and the CS's push on them, as rate.mechanics loads them
+    loaded_nodes = R.flank_nodes(mesh, mc.r_p, m, z1)
     f = np.zeros(model.ndofs)
     for Fj, a0, ta in zip(F, mc.theta, mc.tan_alpha):
         if Fj <= 0:
             continue
         for a in (a0, a0 + math.pi):
-            d = np.angle(np.exp(1j * (ab - a)))
-            nodes = bn[band & (d > 0) & (d < math.pi / z1)]
-            et = np.array([-math.sin(a), math.cos(a)])
-            er = np.array([math.cos(a), math.sin(a)])
-            f += model.point_force(nodes, Fj * (-et - ta * er))
+            f += model.point_force(loaded_nodes(a), Fj * R.flank_force(a, ta))
     px, py = mesh.p
     ix, iy = model.vertex_dofs(np.arange(mesh.p.shape[1]))
     T = float(np.sum(px * f[iy] - py * f[ix])) * mc.width
