@@ -118,6 +118,18 @@ def test_progressive_skip_closed_form():
     wound = dataclasses.replace(mc, pitch=4.5)
     assert R.skip_path(wound, rtol=1e-9)[-1]["wound_pitch"]
     assert R.ratcheting_torque(wound) == pytest.approx(45.0, rel=1e-6)
+    # path_forces follows the path: with each tooth pushed out by its own force and twice the other's, both
+    # carry s/3 and are out by s at first; tooth 2 (depth 1) goes at s = 1, and tooth 1 alone carries s/2 until
+    # s = 6. At s = 4 the path has F = (2, 0); solved afresh (tooth_forces) both are out by 4 > 3: nothing
+    import numpy as np
+    coupled = dataclasses.replace(mc, R=-np.array([[1.0, 2.0], [2.0, 1.0]]))
+    cpath = R.skip_path(coupled, rtol=1e-9)
+    assert [p["left"] for p in cpath] == [1, 0] and cpath[0]["slide"] == pytest.approx(1.0, rel=1e-6)
+    assert R.path_forces(coupled, cpath, 0.5) == pytest.approx([1 / 6, 1 / 6], rel=1e-6)
+    assert R.tooth_forces(coupled, 0.5) == pytest.approx([1 / 6, 1 / 6], rel=1e-6)
+    assert R.path_forces(coupled, cpath, 4.0) == pytest.approx([2.0, 0.0], rel=1e-6)
+    assert R.tooth_forces(coupled, 4.0) == pytest.approx([0.0, 0.0])
+    assert R.path_forces(coupled, cpath, 6.5) == pytest.approx([0.0, 0.0])
 
 
 def test_running_skip_closed_form():

@@ -573,7 +573,7 @@ def skip_path(mc: Mechanics, rtol: float = 1e-4) -> list[dict]:
     (``Mechanics.pitch``): the tooth ring has then turned a whole tooth on the circular spline at the
     mesh, which is a skip whatever the teeth at the axis do, and the teeth that climbed out first would
     fall into the next spaces, which this model (they carry nothing more) does not follow. That last
-    entry has ``wound_pitch``.
+    entry has ``wound_pitch``. Each entry's ``alive`` is its stretch's engaged teeth (:func:`path_forces`).
     """
     depth = mc.depths if mc.depths is not None else np.full(len(mc.gap), mc.depth)
     alive = _engaged(mc)
@@ -595,7 +595,7 @@ def skip_path(mc: Mechanics, rtol: float = 1e-4) -> list[dict]:
             if hi >= s_end:       # a whole pitch wound on: the ring has skipped a tooth
                 F = _solve_contact(mc, s_end, alive)
                 path.append({"slide": s_end, "torque": torque_of(mc, F), "engaged": int(alive.sum()),
-                             "left": int(alive.sum()), "axis_out": False, "wound_pitch": True})
+                             "left": int(alive.sum()), "axis_out": False, "wound_pitch": True, "alive": alive.copy()})
                 return path
             hi = min(s_lo + 2 * (hi - s_lo), s_end)
         lo = s_lo
@@ -606,17 +606,30 @@ def skip_path(mc: Mechanics, rtol: float = 1e-4) -> list[dict]:
             else:
                 hi = mid
         F = _solve_contact(mc, lo, alive)
-        n_before = int(alive.sum())
+        n_before, along = int(alive.sum()), alive.copy()
         _, alive = _cascade(mc, hi, alive)
         path.append({"slide": lo, "torque": torque_of(mc, F), "engaged": n_before, "left": int(alive.sum()),
-                     "axis_out": not alive[axis]})
+                     "axis_out": not alive[axis], "alive": along})
         if not alive[axis]:
             break
         s_lo = hi
     return path
 
 
-def running_skip(mc: Mechanics, s_max: float | None = None) -> dict:
+def path_forces(mc: Mechanics, path: list[dict], slide: float) -> np.ndarray:
+    """Tooth forces [N] at a slide as the loaded drive has them: along the progressive skip (:func:`skip_path`),
+    the contact over the engaged teeth of the stretch the slide lies in; past the path's end, nothing.
+
+    Up to the first tooth's drop this is :func:`tooth_forces`. Beyond it the two differ: tooth_forces solves
+    the slide afresh with every tooth and cascades, which near the static skip can drop them all at once
+    (the paper set at 1.12 mm: 0 N m, where the path carries 1781 N m with 35 teeth)."""
+    for p in path:
+        if slide <= p["slide"]:
+            return _solve_contact(mc, slide, p["alive"])
+    return np.zeros(len(mc.gap))
+
+
+def running_skip(mc: Mechanics, s_max: float | None = None, path: list[dict] | None = None) -> dict:
     """The running skip: the torque [N mm] at which a tooth entering the mesh lands on the circular
     spline's tooth tip instead of in its space (docs/ratings.md, round 4).
 
@@ -629,20 +642,25 @@ def running_skip(mc: Mechanics, s_max: float | None = None) -> dict:
     drive runs and is loaded both ways, and one of the two edges is the entering one). No slide up to a
     pitch, or before the static skip has ended the path (``s_max``, the slide of skip_path's last entry: beyond
     it the teeth carry nothing, and a tooth landing there is no skip of a loaded drive): no running skip
-    (math.inf). Returns ``{"torque", "edge" (0: -theta, 1: +theta), "slide",
+    (math.inf). F(s) is the loaded drive's along that path (:func:`path_forces`; ``path``: skip_path's, when
+    at hand). Returns ``{"torque", "edge" (0: -theta, 1: +theta), "slide",
     "per_edge": [(torque, slide), ...]}``.
     """
     if mc.entry_room is None:
         return {"torque": math.inf, "edge": None, "slide": None, "per_edge": []}
     s0 = float(np.min(mc.gap))
-    if s_max is None:
+    if path is None:
         path = skip_path(mc)
+    if s_max is None:
         s_max = path[-1]["slide"] if path else math.inf
     s_end = min(s0 + min(mc.pitch, _SLIDE_LIMIT), s_max)
+
+    def forces(s):
+        return path_forces(mc, path, s) if path else tooth_forces(mc, s)
     per = []
     for e in range(len(mc.entry_room)):
         def short(s):
-            F = tooth_forces(mc, s)
+            F = forces(s)
             return mc.entry_room[e] - (s - float(mc.C_entry[e] @ F)), F
         if short(s0)[0] <= 0:      # no room even unloaded (the meshing check's interference)
             per.append((0.0, s0))
@@ -664,7 +682,7 @@ def running_skip(mc: Mechanics, s_max: float | None = None) -> dict:
                 lo = mid
             else:
                 hi = mid
-        per.append((torque_of(mc, tooth_forces(mc, hi)), hi))
+        per.append((torque_of(mc, forces(hi)), hi))
     e = int(np.argmin([p[0] for p in per]))
     return {"torque": per[e][0], "edge": e, "slide": per[e][1], "per_edge": per}
 
@@ -853,7 +871,7 @@ def rate(design, torque: float | None = None, speed_rpm: float = SPEED_RPM, life
     mc = mechanics(design, level)
     path = skip_path(mc)
     t_r = max((p["torque"] for p in path), default=0.0)      # ratcheting_torque(mc), its path kept
-    run = running_skip(mc, path[-1]["slide"] if path else math.inf)
+    run = running_skip(mc, path[-1]["slide"] if path else math.inf, path)
     t_b = buckling_torque(design)
     t_f = rated_torque(mc, design, life_h, speed_rpm)
     T = t_f if torque is None else torque * 1e3
