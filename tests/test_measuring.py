@@ -103,6 +103,21 @@ def test_arm_strength_reads_the_model(model):
     assert arm_strength(model, 2 * T)["bar_root_mpa"] == pytest.approx(2 * a["bar_root_mpa"])
 
 
+def test_arm_section_from_the_margin(model):
+    """The kit sizes the arm's section (measuring.arm_section) for ARM_TORQUE with ARM_MARGIN: checked by the
+    ratings' own stresses (arm_strength, written the other way round). At ARM_TORQUE the bar's root has the
+    margin to its rounding (the width up to 0.1 mm: within 1 %), the bolts' holes at least it (the plate goes up
+    to a stock screw's length), and a torque 2 % higher is under it."""
+    from generator.kit.parts.measuring import ARM_MARGIN, ARM_TORQUE, PETG_YIELD, arm_section
+    md = measuring_dims(model)
+    a = arm_strength(model, ARM_TORQUE * 1e3)
+    assert PETG_YIELD / a["bar_root_mpa"] == pytest.approx(ARM_MARGIN, rel=0.01)
+    assert PETG_YIELD / a["bar_root_mpa"] >= ARM_MARGIN and PETG_YIELD / a["bolt_bearing_mpa"] >= ARM_MARGIN
+    assert a["ok"] and not arm_strength(model, 1.02 * ARM_TORQUE * 1e3)["ok"]
+    h, _ = arm_section(ARM_TORQUE * 1e3, 0.5 * md.pad, max(md.load_holes), md.bolts[0], md.bolts[2], 3.0)
+    assert md.thickness >= h and md.width <= md.pad
+
+
 @pytest.mark.slow
 def test_rate_checks_the_torque_arm_at_the_ratcheting_torque(capsys):
     """`hdgear rate` on the demo: the arm at the predicted ratcheting torque, with its margin."""

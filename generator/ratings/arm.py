@@ -20,14 +20,14 @@ than the filament (the in-plane load runs along the layers, their strong directi
 from __future__ import annotations
 
 from generator.foundation.catalogue import SCREWS
-from generator.kit.parts.measuring import measuring_dims
+from generator.kit.parts.measuring import ARM_MARGIN, PETG_YIELD, measuring_dims
 
-#: Tensile yield strength of PETG printed flat, loaded along the layers [MPa]: 47 +- 2 MPa
+#: PETG_YIELD: tensile yield strength of PETG printed flat, loaded along the layers [MPa], 47 +- 2 MPa
 #: (Prusament PETG technical data sheet, ISO 527-1/-2, horizontally printed specimens); the same
-#: figure for PLA-printed arms is higher (about 60), so PETG's is the one taken.
-PETG_YIELD = 47.0
-#: The least margin (yield / stress) the arm should have at the ratcheting torque.
-MARGIN = 2.0
+#: figure for PLA-printed arms is higher (about 60), so PETG's is the one taken. The kit sizes the arm
+#: with it (generator/kit/parts/measuring.py arm_section); here it is checked at the drive's own torque.
+#: The least margin (yield / stress) the arm should have at the ratcheting torque: the kit's ARM_MARGIN.
+MARGIN = ARM_MARGIN
 #: Standard gravity [m/s^2], for the hanging load in kg.
 G = 9.80665
 

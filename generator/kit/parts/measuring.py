@@ -33,16 +33,22 @@ from generator.kit.parts.base import GuideStep, Kind, Part, row, with_output
 from generator.kit.parts.gears import RIGID, petg
 from generator.kit.parts.registry import register
 
-#: The arm's plate thickness [mm]: the torque bends it in its own plane (the layers' plane, the
-#: strong one), so thickness counts once and width squared, and the bolts bear on it
-#: (generator/ratings/arm.py). At least 20 mm (an M3 x 25 into the inserts) holds the demo's
-#: predicted ratcheting torque (95 N m, which `hdgear rate` takes as an upper bound) with the
-#: margin 2; `hdgear rate` says WEAK for a set whose arm does not. Thicker where no stock screw
-#: would engage its insert through 20 mm (:func:`_arm_thickness`).
+#: The torque the arm is sized for [N m]: the demo's predicted static ratcheting torque, 152.6 N m
+#: (`hdgear rate examples/demo.toml`, FE level 2, docs/ratings.md; the upper bound of the running
+#: drive's), rounded up to the next 10 N m. `hdgear rate` checks every kit's arm at that kit's own
+#: ratcheting torque (generator/ratings/arm.py) and says WEAK where it is under the margin.
+ARM_TORQUE = 160.0
+#: Tensile yield strength of PETG printed flat, loaded along the layers [MPa]: 47 +- 2 MPa
+#: (Prusament PETG technical data sheet, ISO 527-1/-2, horizontally printed specimens).
+PETG_YIELD = 47.0
+#: The least margin (yield / stress) the arm has at ARM_TORQUE (a held load creeps).
+ARM_MARGIN = 2.0
+#: The arm's least plate thickness [mm] (an M3 x 25 into the inserts). The torque bends the plate in its
+#: own plane (the layers' plane, the strong one), so thickness counts once and width squared, and the
+#: bolts bear on it: :func:`arm_section` sizes both from ARM_TORQUE and ARM_MARGIN.
 ARM_THICKNESS = 20.0
-#: The load bar's width as a fraction of the output hub's load disc (the arm's pad is the disc's
-#: size); the pointer's width as a fraction of the load bar's.
-ARM_WIDTH, POINTER_WIDTH = 0.6, 0.5
+#: The pointer's width as a fraction of the load bar's.
+POINTER_WIDTH = 0.5
 #: Load holes every HOLE_PITCH mm from 2 HOLE_PITCH out, LOAD_HOLE across (an S-hook, a luggage
 #: scale's hook), where HOOK mm of wire round the hole clears the dial (inside its bore or beyond its rim).
 HOLE_PITCH, LOAD_HOLE, HOOK = 25.0, 6.5, 4.0
@@ -111,9 +117,24 @@ def _screw_length(size: str, grip: float, insert_length: float) -> int:
     raise ValueError(f"no stock {size} screw takes {grip:g} mm of arm into a {insert_length:g} mm insert")
 
 
-def _arm_thickness(size: str, insert_length: float) -> float:
-    """The arm's plate: ARM_THICKNESS, or the next 0.5 mm up that a stock screw takes into the insert."""
-    t = ARM_THICKNESS
+def arm_section(torque_nmm: float, r0: float, R: float, n: int, circle: float, d: float,
+                thickness: float | None = None) -> tuple[float, float]:
+    """(thickness h, width w) [mm] the arm needs to hold `torque_nmm` with ARM_MARGIN against PETG_YIELD
+    (generator/ratings/arm.py's two sections, solved for the section):
+
+    * the bolts' holes bear F_b / (d h) with F_b = 2 T / (n d_b): h = ARM_MARGIN 2 T / (n d_b d sigma_y);
+    * the bar's root bends 6 M / (h w^2) with M = T (1 - r0 / R): w = sqrt(6 M ARM_MARGIN / (h sigma_y)).
+
+    h is at least ARM_THICKNESS. The plate's final thickness goes up to where a stock screw engages its
+    insert (:func:`_arm_thickness`); ``thickness``: that plate, at which w is then taken (measuring_dims)."""
+    h = thickness or max(ARM_THICKNESS, ARM_MARGIN * 2 * torque_nmm / (n * circle * d * PETG_YIELD))
+    w = math.sqrt(6 * torque_nmm * (1 - r0 / R) * ARM_MARGIN / (h * PETG_YIELD))
+    return h, w
+
+
+def _arm_thickness(size: str, insert_length: float, least: float = ARM_THICKNESS) -> float:
+    """The arm's plate: `least`, or the next 0.5 mm up that a stock screw takes into the insert."""
+    t = math.ceil(2 * least - 1e-9) / 2
     while not any(0.7 * insert_length - 1e-9 <= L - t <= insert_length + 1e-9 for L in SCREW_LENGTHS):
         t += 0.5
     return t
@@ -138,10 +159,14 @@ def measuring_dims(model) -> MeasuringDims:
     holes = tuple(r for r in (HOLE_PITCH * k for k in range(2, 40))
                   if r + 0.5 * LOAD_HOLE + HOLE_EDGE <= reach_max and (r + room < 0.5 * dial_bore or r - room > rim))
     reach = holes[-1] + 0.5 * LOAD_HOLE + HOLE_EDGE if holes else rim
-    thickness = _arm_thickness(hk.load_screw, INSERT[hk.load_screw][1])
+    # the section from the margin at ARM_TORQUE (arm_section), the bar no wider than the pad it leaves
+    T, d = ARM_TORQUE * 1e3, SCREWS[hk.load_screw].diameter
+    r0, R = 0.5 * hk.load_disc, max(holes) if holes else reach
+    thickness = _arm_thickness(hk.load_screw, INSERT[hk.load_screw][1], arm_section(T, r0, R, n, circle, d)[0])
     z_arm = hk.z_load - thickness
     z_dial = hk.z_load + GAP
-    width = round(ARM_WIDTH * hk.load_disc, 1)
+    w = arm_section(T, r0, R, n, circle, d, thickness)[1]
+    width = min(math.ceil(10 * w - 1e-9) / 10, hk.load_disc)
     return MeasuringDims(
         pad=hk.load_disc, thickness=thickness, width=width, reach=round(reach, 2),
         pointer=round(POINTER_WIDTH * width, 1), load_holes=holes, load_hole=LOAD_HOLE, bolts=(n, round(clear, 2), circle),
