@@ -9,7 +9,7 @@ every row; each coefficient that is not derived is a named constant here with it
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import cholesky, solve_triangular
@@ -101,6 +101,10 @@ class Mechanics:
     entry_theta: np.ndarray = None    # where it enters (its depth 0) [rad]
     C_entry: np.ndarray = None        # (2, n): its push-back through the ring per unit pair load j [mm/N]
     C_probe: np.ndarray = None        # (n, n): the same probe at the loaded teeth's centres (checked against C)
+    # tooth_forces per slide, from every engaged tooth: slide_for's stepping visits the same slides for every
+    # torque (the rated torque's bisection calls it some 50 times). Not an init field, so dataclasses.replace
+    # starts a copy with its own, empty cache.
+    _forces: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def lobe_compliance(self, FR: float) -> float:
         """Secant radial compliance [mm/N] of what backs the lobe outside the FE tooth ring: the circular
@@ -510,7 +514,12 @@ def tooth_forces(mc: Mechanics, slide: float, alive: np.ndarray | None = None) -
     spline's tooth and carries nothing; its load goes to the others (:func:`_cascade`). ``alive``: start
     from these teeth (default: every tooth with an engagement depth).
     """
-    return _cascade(mc, slide, _engaged(mc) if alive is None else np.asarray(alive, bool))[0]
+    if alive is not None:
+        return _cascade(mc, slide, np.asarray(alive, bool))[0]
+    F = mc._forces.get(slide)
+    if F is None:
+        F = mc._forces[slide] = _cascade(mc, slide, _engaged(mc))[0]
+    return F.copy()
 
 
 def torque_of(mc: Mechanics, F) -> float:
