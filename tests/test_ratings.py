@@ -282,9 +282,10 @@ def test_tooth_loads_on_the_gap_flank(small, monkeypatch):
 
 
 def test_refinement_converges(small):
-    """Three levels; from the chosen one to the next the ratcheting torque moves by under 2 % (measured 0.5 %:
-    61.0 / 60.7 / 60.8 N m), and a tooth's tangential compliance (K1's) by under 3 % (measured 2.2 %; 1.8x
-    before the torque's reaction was normalised to its discrete moment)."""
+    """Three levels; from the chosen one to the next the ratcheting torque moves by under 2 % (measured 0.15 %:
+    123.10 / 122.91 / 123.22 N m; round 4's mirrored flank: 61.0 / 60.7 / 60.8), and a tooth's tangential
+    compliance (K1's) by under 3 % (measured 2.2 %; 1.8x before the torque's reaction was normalised to its
+    discrete moment)."""
     mcs = {lv: R.mechanics(small.check(), lv) for lv in LEVELS}
     t = {lv: R.ratcheting_torque(mc) for lv, mc in mcs.items()}
     i = LEVELS.index(RATING_LEVEL)
@@ -305,7 +306,7 @@ def test_compliance_is_symmetric_positive(small):
 
 def test_check_level_against_rating_level(small):
     """hdgear check's coarser level: its ratcheting and fatigue-rated torques within 10 % of the rating level's
-    (measured: 6.4 % on this 40-tooth set, 3 % on the demo; docs/ratings.md)."""
+    (measured: +1.3 % on this 40-tooth set, +9.9 % on the demo, +0.3 % on the paper set; docs/ratings.md)."""
     d = small.check()
     fine, coarse = R.mechanics(d, RATING_LEVEL), R.mechanics(d, CHECK_LEVEL)
     assert R.ratcheting_torque(coarse) == pytest.approx(R.ratcheting_torque(fine), rel=0.10)
@@ -345,8 +346,8 @@ def test_running_skip_brackets_the_catalogue():
     """csf17_ratio50: the entering tooth's push-back probe (C_entry, the FE's tangential displacement at a tooth's
     centre) read under the loaded teeth (C_probe) is C's own entry less its radial part (tan alpha_i R_ij: C is
     work-conjugate to the tangential and radial load), within 6 % of C's largest for teeth 3 or more apart (measured
-    3.5 %), so its sign and scale are C's. And the two skips bracket the catalogue's 150 N m: the running onset
-    (an entering tooth's tip lands on the CS tooth's: measured 71.0 N m) below, the static skip (2148) above."""
+    3.2 %), so its sign and scale are C's. And the two skips bracket the catalogue's 150 N m: the running onset
+    (an entering tooth's tip lands on the CS tooth's: measured 15.9 N m) below, the static skip (4288) above."""
     import numpy as np
     d = design_of(load_config("examples/csf17_ratio50.toml")).check()
     mc = R.mechanics(d)
@@ -360,16 +361,16 @@ def test_running_skip_brackets_the_catalogue():
 
 
 # The catalogue anchors (Harmonic Drive CSF size 17, ratio 50): the issue asks for a factor of 2.
-# MEASURED (docs/ratings.md, round 3: each tooth against its own depth, the pressure angle in the tooth's
-# frame, the circular spline by FE): ratcheting 2148 N m (14 x 150), K1 2.63e4 (3.2 x 0.81e4), buckling 515
-# (1.6 x 330). At 150 N m the tooth at the axis is pushed out 29 um of its 670 um depth: the in-plane radial
-# path is ~20x too stiff to skip there. Round 4: the running skip onset (a tooth entering on the wound-up ring
-# lands on the CS tooth's tip) is 71.0 N m (0.47x; ratios 80 and 100: 0.29x, 0.34x), a lower bound that the
-# row below the static skip reports; K1 at the catalogue's own T1 = 3.9 N m is 2.43e4 (3.0x). Strict, so the
-# test fails as soon as the model lands within the factor.
+# MEASURED (docs/ratings.md, round 5: the FE's loads on the flank the contact closes; rounds 3-4 had them on the
+# mirrored flank): ratcheting (the static skip) 4288 N m (29 x 150; round 3: 2148, 14x), K1 1.62e4 (2.0 x 0.81e4,
+# inside the factor by 0.3 %; round 3: 3.2x), buckling 515 (1.6 x 330). At 150 N m the tooth at the axis is pushed
+# out 30 um of its 670 um depth: the in-plane radial path is ~20x too stiff to skip there. The running skip onset
+# (a tooth entering on the wound-up ring lands on the CS tooth's tip) is 15.9 N m (0.11x; ratios 80 and 100:
+# 0.064x, 0.073x; round 4: 0.47x), a lower bound that the row below the static skip reports. The ratcheting
+# misses the factor of 2 both ways, so this stays a strict xfail (it fails as soon as the model lands within it).
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="ratcheting: static skip 14x, running onset 0.47x; K1 3.2x the CSF-17-50 "
-                                       "catalogue (docs/ratings.md, rounds 3 and 4)")
+@pytest.mark.xfail(strict=True, reason="ratcheting: static skip 29x, running onset 0.11x the CSF-17-50 catalogue "
+                                       "(K1 2.0x, just inside) (docs/ratings.md, round 5)")
 def test_catalogue_factor_two():
     d = design_of(load_config("examples/csf17_ratio50.toml")).check()
     r = R.rate(d, curve_points=2)

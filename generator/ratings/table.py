@@ -10,9 +10,10 @@ from __future__ import annotations
 _RENAMED = {"wave_generator_bearing_L10": "bearing_life"}
 
 #: The warning above the table: what the model is checked against, and where it misses.
+#: The factors are docs/ratings.md's round-5 measurements on the three csf17_* sets (FE level 2).
 CAVEAT = ("the model is checked against the thin ring and by refinement; against the Harmonic Drive CSF-17 "
-          "catalogue its static skip over-predicts the ratcheting torque 8-14x and its running skip onset "
-          "under-predicts it 2-3.5x (the two bracket the catalogue's), and K1 is 3.2x too stiff: read "
+          "catalogue its static skip over-predicts the ratcheting torque 15-29x and its running skip onset "
+          "under-predicts it 9.5-16x (the two bracket the catalogue's), and K1 is 2.0x too stiff: read "
           "docs/ratings.md before relying on these figures")
 
 
