@@ -118,6 +118,82 @@ def test_progressive_skip_closed_form():
     wound = dataclasses.replace(mc, pitch=4.5)
     assert R.skip_path(wound, rtol=1e-9)[-1]["wound_pitch"]
     assert R.ratcheting_torque(wound) == pytest.approx(45.0, rel=1e-6)
+    # path_forces follows the path: with each tooth pushed out by its own force and twice the other's, both
+    # carry s/3 and are out by s at first; tooth 2 (depth 1) goes at s = 1, and tooth 1 alone carries s/2 until
+    # s = 6. At s = 4 the path has F = (2, 0); solved afresh (tooth_forces) both are out by 4 > 3: nothing
+    import numpy as np
+    coupled = dataclasses.replace(mc, R=-np.array([[1.0, 2.0], [2.0, 1.0]]))
+    cpath = R.skip_path(coupled, rtol=1e-9)
+    assert [p["left"] for p in cpath] == [1, 0] and cpath[0]["slide"] == pytest.approx(1.0, rel=1e-6)
+    assert R.path_forces(coupled, cpath, 0.5) == pytest.approx([1 / 6, 1 / 6], rel=1e-6)
+    assert R.tooth_forces(coupled, 0.5) == pytest.approx([1 / 6, 1 / 6], rel=1e-6)
+    assert R.path_forces(coupled, cpath, 4.0) == pytest.approx([2.0, 0.0], rel=1e-6)
+    assert R.tooth_forces(coupled, 4.0) == pytest.approx([0.0, 0.0])
+    assert R.path_forces(coupled, cpath, 6.5) == pytest.approx([0.0, 0.0])
+
+
+def test_running_skip_closed_form():
+    """The running skip (rate.running_skip) against the two-tooth contact by hand: F = (s/3, s/3) (depths 3 and
+    10: no tooth skips on the way). Edge 0, room 0.5 mm, pushed back 0.3 mm per N of each tooth's force: it
+    lands on the tip at 0.5 = s - 0.3 (2 s / 3), s = 0.625 mm, T = 2 r_p (2 s / 3) = 8.333 N mm. Edge 1, room
+    2 mm, no push-back: s = 2, T = 26.67 N mm. The lower, edge 0, is the drive's. A room below the first
+    contact's slide is a tip contact from the first load (0 N mm); one beyond a pitch of slide, or beyond the static
+    skip's end, none (inf)."""
+    import numpy as np
+    mc = dataclasses.replace(_two_teeth(3.0, 10.0), entry_room=np.array([0.5, 2.0]), entry_theta=np.array([-1.0, 1.0]),
+                             C_entry=np.array([[0.3, 0.3], [0.0, 0.0]]), pitch=50.0)
+    run = R.running_skip(mc)
+    assert run["edge"] == 0 and run["slide"] == pytest.approx(0.625, rel=1e-6)
+    assert run["torque"] == pytest.approx(2 * 10.0 * 2 * 0.625 / 3, rel=1e-6)
+    assert run["per_edge"][1][0] == pytest.approx(2 * 10.0 * 2 * 2.0 / 3, rel=1e-6)
+    assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([-0.1, 2.0])))["torque"] == 0.0
+    assert R.running_skip(dataclasses.replace(mc, entry_room=np.array([100.0, 100.0])))["torque"] == math.inf
+    # the static skip ends the path at s = 9 (tooth 1, at the axis, reaches its depth 3 at F = 3): a landing
+    # beyond it (here a path ended at 0.5 mm) is no skip of a loaded drive
+    assert R.running_skip(mc)["per_edge"][1][1] < 9.0
+    assert R.running_skip(mc, s_max=0.5)["torque"] == math.inf
+
+
+def test_entry_room_on_the_outlines():
+    """entry_geometry's room (the loaded flank's backlash of the shallowest entering teeth, extrapolated to depth 0)
+    against the placed outlines: the tooth entering at the -theta edge of csf17_ratio50, its wave generator phase
+    bisected to where its tip corners just cross the CS tip circle, turned on the centre towards its loaded flank
+    until its sampled outline (teeth_outline) first overlaps the circular spline's (cs.outline, point-in-polygon
+    both ways). The shift at the CS tip circle equals the meshing analysis's backlash there within 0.1 um, and the
+    extrapolated room is within 2 % of it (measured 24.24 um and 24.10 um, 0.6 %)."""
+    import numpy as np
+    from matplotlib.path import Path as MPath
+    from generator.analysis.meshing import mesh_state
+    d = design_of(load_config("examples/csf17_ratio50.toml")).check()
+    gs, cs = d.gs, d.circular_spline
+    ent = R.entry_geometry(gs, cs)
+    st0 = mesh_state(gs, 0.0, cs)
+    k = int(np.argmin(np.abs(np.angle(np.exp(1j * (st0.theta - ent["theta"][0]))))))
+    step = 360.0 / gs.z1
+    lo, hi = -step, 0.0              # turning on, the teeth at the -theta edge leave: engaged at lo, not at hi
+    assert np.isfinite(mesh_state(gs, lo, cs).depth[k]) and not np.isfinite(mesh_state(gs, hi, cs).depth[k])
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if np.isfinite(mesh_state(gs, mid, cs).depth[k]) else (lo, mid)
+    st = mesh_state(gs, lo, cs)
+    assert st.depth[k] < 1e-6
+    tooth, hole = st.teeth_outline(400)[k], cs.outline()
+    r_t = cs.tip_radius
+    hole_path = MPath(hole)
+
+    def overlaps(shift):
+        a = -shift / r_t
+        c, s_ = math.cos(a), math.sin(a)
+        T = tooth @ np.array([[c, s_], [-s_, c]])
+        out = ~hole_path.contains_points(T) & (np.hypot(T[:, 0], T[:, 1]) > r_t - 0.5 * gs.module)
+        return bool(out.any() or MPath(T).contains_points(hole).any())
+    a, b = 0.0, 0.5 * gs.module
+    assert not overlaps(a) and overlaps(b)
+    for _ in range(40):
+        m = 0.5 * (a + b)
+        a, b = (a, m) if overlaps(m) else (m, b)
+    assert a == pytest.approx(st.backlash[k, 0], abs=1e-4)
+    assert ent["room"][0] == pytest.approx(a, rel=0.02)
 
 
 def test_pressure_angle_on_the_placed_teeth(small):
@@ -152,10 +228,64 @@ def test_pressure_angle_on_the_placed_teeth(small):
     assert checked >= 6
 
 
+def test_tooth_loads_on_the_gap_flank(small, monkeypatch):
+    """The FE's tooth loads act on the flank whose gaps the contact closes: the meshing analysis's side 0, facing
+    -theta. Read from the placed, tilted outlines (teeth_outline): at each loaded tooth's contact radius on its
+    side-0 flank, the normal pointing into the tooth (found by point-in-polygon, not by the convention) is the
+    direction the circular spline pushes it. Every FE load (recorded from RingModel.point_force as mechanics()
+    applies it) must sit on its FE tooth's -theta side and point within 4 deg of that normal, each in the frame
+    of its own tooth (measured: within 1.3 deg; the mirrored flank, +theta pushed towards -theta, 116-147 deg off)."""
+    import numpy as np
+    from matplotlib.path import Path as MPath
+    from generator.analysis.meshing import mesh_state
+    from generator.ratings import fe
+    d = small.check()
+    calls = []
+    orig = fe.RingModel.point_force
+
+    def spy(self, nodes, force):
+        calls.append((self.mesh.p[:, np.atleast_1d(nodes)].mean(axis=1), np.asarray(force, float)))
+        return orig(self, nodes, force)
+    monkeypatch.setattr(fe.RingModel, "point_force", spy)
+    mc = R.mechanics(d, CHECK_LEVEL)
+    monkeypatch.undo()
+    st = mesh_state(d.gs, 0.0, d.circular_spline)
+    out, pl = st.teeth_outline(400), st.placement()
+    checked = 0
+    for k, i in enumerate(mc.teeth):
+        a = mc.theta[k]
+        near = [c for c in calls if abs(np.angle(np.exp(1j * (math.atan2(c[0][1], c[0][0]) - a)))) < math.pi / d.gs.z1]
+        assert len(near) == 1, (k, len(near))
+        P, f = near[0]
+        assert np.angle(np.exp(1j * (math.atan2(P[1], P[0]) - a))) < 0, "the load is not on the tooth's -theta flank"
+        et, er = np.array([-math.sin(a), math.cos(a)]), np.array([math.cos(a), math.sin(a)])
+        fe_dir = math.atan2(f @ er, f @ et)
+        pts, root = out[i], pl.root[i]
+        rc = st.min_radius[i, 0]
+        if rc > st.tip_r[i] - 0.05 * d.gs.module:
+            continue          # contact at the tip corner: no flank normal
+        a0 = st.theta[i] + st.lam[i] - 0.5 * math.pi
+        side0 = np.cos(a0) * (pts[:, 0] - root[0]) + np.sin(a0) * (pts[:, 1] - root[1]) > 0
+        r = np.hypot(pts[:, 0], pts[:, 1])
+        tooth = MPath(pts)
+        for j in np.flatnonzero(side0[:-1] & side0[1:] & ((r[:-1] - rc) * (r[1:] - rc) <= 0)):
+            dv, mid = pts[j + 1] - pts[j], 0.5 * (pts[j] + pts[j + 1])
+            n = np.array([-dv[1], dv[0]]) / np.linalg.norm(dv)
+            if not tooth.contains_point(mid + 1e-3 * d.gs.module * n):
+                n = -n                       # into the tooth: the circular spline's push on it
+            er_c = mid / np.linalg.norm(mid)
+            et_c = np.array([-er_c[1], er_c[0]])
+            placed = math.atan2(n @ er_c, n @ et_c)
+            assert abs(math.degrees(np.angle(np.exp(1j * (fe_dir - placed))))) < 4.0, (k, fe_dir, placed)
+            checked += 1
+    assert checked >= 6
+
+
 def test_refinement_converges(small):
-    """Three levels; from the chosen one to the next the ratcheting torque moves by under 2 % (measured 0.5 %:
-    61.0 / 60.7 / 60.8 N m), and a tooth's tangential compliance (K1's) by under 3 % (measured 2.2 %; 1.8x
-    before the torque's reaction was normalised to its discrete moment)."""
+    """Three levels; from the chosen one to the next the ratcheting torque moves by under 2 % (measured 0.15 %:
+    123.10 / 122.91 / 123.22 N m; round 4's mirrored flank: 61.0 / 60.7 / 60.8), and a tooth's tangential
+    compliance (K1's) by under 3 % (measured 2.2 %; 1.8x before the torque's reaction was normalised to its
+    discrete moment)."""
     mcs = {lv: R.mechanics(small.check(), lv) for lv in LEVELS}
     t = {lv: R.ratcheting_torque(mc) for lv, mc in mcs.items()}
     i = LEVELS.index(RATING_LEVEL)
@@ -176,7 +306,7 @@ def test_compliance_is_symmetric_positive(small):
 
 def test_check_level_against_rating_level(small):
     """hdgear check's coarser level: its ratcheting and fatigue-rated torques within 10 % of the rating level's
-    (measured: 6.4 % on this 40-tooth set, 3 % on the demo; docs/ratings.md)."""
+    (measured: +1.3 % on this 40-tooth set, +9.9 % on the demo, +0.3 % on the paper set; docs/ratings.md)."""
     d = small.check()
     fine, coarse = R.mechanics(d, RATING_LEVEL), R.mechanics(d, CHECK_LEVEL)
     assert R.ratcheting_torque(coarse) == pytest.approx(R.ratcheting_torque(fine), rel=0.10)
@@ -211,13 +341,36 @@ def test_wave_compliance_secant():
     assert wc.secant(1000.0) < wc.secant(10.0)
 
 
+@pytest.mark.slow   # the CSF-17-50 model, about 4 s
+def test_running_skip_brackets_the_catalogue():
+    """csf17_ratio50: the entering tooth's push-back probe (C_entry, the FE's tangential displacement at a tooth's
+    centre) read under the loaded teeth (C_probe) is C's own entry less its radial part (tan alpha_i R_ij: C is
+    work-conjugate to the tangential and radial load), within 6 % of C's largest for teeth 3 or more apart (measured
+    3.2 %), so its sign and scale are C's. And the two skips bracket the catalogue's 150 N m: the running onset
+    (an entering tooth's tip lands on the CS tooth's: measured 15.9 N m) below, the static skip (4288) above."""
+    import numpy as np
+    d = design_of(load_config("examples/csf17_ratio50.toml")).check()
+    mc = R.mechanics(d)
+    i, j = np.indices(mc.C.shape)
+    far = np.abs(i - j) >= 3
+    tangential = mc.C - (-mc.tan_alpha[:, None] * mc.R)
+    assert np.max(np.abs(mc.C_probe - tangential)[far]) < 0.06 * np.max(np.abs(mc.C))
+    run = R.running_skip(mc)
+    assert run["torque"] < 150e3 < R.ratcheting_torque(mc)
+    assert run["edge"] == 0 and mc.entry_room[0] < mc.entry_room[1]      # the loaded flank's small room at -theta
+
+
 # The catalogue anchors (Harmonic Drive CSF size 17, ratio 50): the issue asks for a factor of 2.
-# MEASURED (docs/ratings.md, round 3: each tooth against its own depth, the pressure angle in the tooth's
-# frame, the circular spline by FE): ratcheting 2148 N m (14 x 150), K1 2.63e4 (3.2 x 0.81e4), buckling 515
-# (1.6 x 330). At 150 N m the tooth at the axis is pushed out 29 um of its 670 um depth: the in-plane radial
-# path is ~20x too stiff to skip there. Strict, so the test fails as soon as the model lands within the factor.
+# MEASURED (docs/ratings.md, round 5: the FE's loads on the flank the contact closes; rounds 3-4 had them on the
+# mirrored flank): ratcheting (the static skip) 4288 N m (29 x 150; round 3: 2148, 14x), K1 1.62e4 (2.0 x 0.81e4,
+# inside the factor by 0.3 %; round 3: 3.2x), buckling 515 (1.6 x 330). At 150 N m the tooth at the axis is pushed
+# out 30 um of its 670 um depth: the in-plane radial path is ~20x too stiff to skip there. The running skip onset
+# (a tooth entering on the wound-up ring lands on the CS tooth's tip) is 15.9 N m (0.11x; ratios 80 and 100:
+# 0.064x, 0.073x; round 4: 0.47x), a lower bound that the row below the static skip reports. The ratcheting
+# misses the factor of 2 both ways, so this stays a strict xfail (it fails as soon as the model lands within it).
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="ratcheting 14x, K1 3.2x the CSF-17-50 catalogue (docs/ratings.md, round 3)")
+@pytest.mark.xfail(strict=True, reason="ratcheting: static skip 29x, running onset 0.11x the CSF-17-50 catalogue "
+                                       "(K1 2.0x, just inside) (docs/ratings.md, round 5)")
 def test_catalogue_factor_two():
     d = design_of(load_config("examples/csf17_ratio50.toml")).check()
     r = R.rate(d, curve_points=2)

@@ -10,9 +10,11 @@ from __future__ import annotations
 _RENAMED = {"wave_generator_bearing_L10": "bearing_life"}
 
 #: The warning above the table: what the model is checked against, and where it misses.
+#: The factors are docs/ratings.md's round-5 measurements on the three csf17_* sets (FE level 2).
 CAVEAT = ("the model is checked against the thin ring and by refinement; against the Harmonic Drive CSF-17 "
-          "catalogue it over-predicts the ratcheting torque 8-14x and K1 3.2x (the in-plane model's radial path is "
-          "far stiffer than what skips a real drive): read docs/ratings.md before relying on these figures")
+          "catalogue its static skip over-predicts the ratcheting torque 15-29x and its running skip onset "
+          "under-predicts it 9.5-16x (the two bracket the catalogue's), and K1 is 2.0x too stiff: read "
+          "docs/ratings.md before relying on these figures")
 
 
 def measured_key(row: str) -> str:
