@@ -432,16 +432,16 @@ def cmd_rate(args) -> int:
         raise UserError(f"--measured: measured.{unknown[0]}: not a row; allowed: "
                         f"{', '.join(measured_key(x['row']) for x in r['rows'])}")
     arm_text = None
-    if gs.printed and gs["kit.measuring"]:   # the printed kit's torque arm, at the ratcheting torque (generator/ratings/arm.py)
+    if gs.printed and gs["kit.measuring"]:   # the printed kit's torque arm, at the most the drive carries (generator/ratings/arm.py)
         from generator.kit.build import build_model
-        from generator.ratings.arm import arm_line, arm_strength
-        t_r = next(x["value"] for x in r["rows"] if x["row"] == "ratcheting torque")
+        from generator.ratings.arm import arm_line, arm_strength, drive_limit
+        t_lim, limit = drive_limit(r)
         try:
             model = build_model(gs)
         except HdgearError:   # the gears are rated all the same; `hdgear check` names the kit's field
             r["torque_arm"] = None
         else:
-            r["torque_arm"] = arm_strength(model, t_r * 1e3)
+            r["torque_arm"] = arm_strength(model, t_lim, limit)
             arm_text = arm_line(r["torque_arm"])
     if args.format == "json":
         print(_json(r))

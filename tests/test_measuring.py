@@ -120,16 +120,27 @@ def test_arm_section_from_the_margin(model):
 
 @pytest.mark.slow
 def test_rate_checks_the_torque_arm_at_the_ratcheting_torque(capsys):
-    """`hdgear rate` on the demo: the arm at the predicted ratcheting torque, with its margin."""
+    """`hdgear rate` on the demo: the arm at the predicted ratcheting torque (below the demo's
+    buckling torque, so the most its drive passes on), with its margin."""
     code, out, err = run_cli(capsys, "rate", str(DEMO), "--format", "json")
     assert code == 0, err
     r = json.loads(out)
     t_r = next(x["value"] for x in r["rows"] if x["row"] == "ratcheting torque")
+    assert t_r < next(x["value"] for x in r["rows"] if x["row"] == "buckling torque")
     arm = r["torque_arm"]
     print(f"ratcheting {t_r:.3f} N m: bar {arm['bar_root_mpa']:.2f} MPa, bolts {arm['bolt_bearing_mpa']:.2f} MPa, "
           f"margin {arm['margin']:.2f}")
-    assert arm["torque_n_m"] == pytest.approx(t_r)
+    assert arm["torque_n_m"] == pytest.approx(t_r) and arm["limit"] == "ratcheting"
     assert arm["ok"] and arm["margin"] >= MARGIN
+
+
+def test_the_arm_is_checked_at_the_lower_of_ratcheting_and_buckling():
+    """A drive whose cup buckles before its teeth skip passes on no more than its buckling torque."""
+    from generator.ratings.arm import drive_limit
+    rows = [{"row": "ratcheting torque", "value": 267.0}, {"row": "buckling torque", "value": 155.0}]
+    assert drive_limit({"rows": rows}) == (155e3, "buckling")
+    rows[0]["value"] = 100.0
+    assert drive_limit({"rows": rows}) == (100e3, "ratcheting")
 
 
 def _grooves(points: np.ndarray, r_lo: float, r_hi: float) -> tuple[np.ndarray, np.ndarray]:

@@ -29,7 +29,7 @@ from generator.kit.build import build_model
 from generator.kit.output_load import output_capacity
 from generator.kit.parts import part
 from generator.ratings import rate as RT
-from generator.ratings.arm import arm_line, arm_strength
+from generator.ratings.arm import arm_line, arm_strength, drive_limit
 from generator.ratings.fe import CHECK_LEVEL
 from generator.ratings.stress import tooth_ring_stress
 from generator.ratings.table import CAVEAT, table_rows
@@ -233,7 +233,7 @@ def _ratings_blocks(gs, folder: OutputFolder, fmt: str, files: list) -> tuple[li
     arm = None
     if gs.printed and gs["kit.measuring"]:   # the printed kit's torque arm (docs/printing.md, "Measure your drive")
         try:
-            arm = arm_strength(build_model(gs), t_ratchet)
+            arm = arm_strength(build_model(gs), *drive_limit(rating))
             lines.append(arm_line(arm))
         except HdgearError:   # the kit does not build: `hdgear check` names its field
             pass

@@ -32,10 +32,20 @@ MARGIN = ARM_MARGIN
 G = 9.80665
 
 
-def arm_strength(model, torque_nmm: float) -> dict:
-    """The arm at an output torque [N mm] (the ratcheting torque): stresses [MPa], margins, loads per hole.
+def drive_limit(rating: dict) -> tuple[float, str]:
+    """The most output torque [N mm] the drive passes on to the arm, and what sets it: the lower of
+    its ratcheting torque (the teeth skip) and its cup's buckling torque (the cup folds and carries
+    less), from ``rate``'s rows. The arm never sees more than that, so it is checked there."""
+    rows = {x["row"]: x["value"] for x in rating["rows"]}
+    t, name = min((rows["ratcheting torque"], "ratcheting"), (rows["buckling torque"], "buckling"))
+    return t * 1e3, name
 
-    Returns ``{"torque_n_m", "bar_root_mpa", "bolt_bearing_mpa", "margin", "ok", "yield_mpa",
+
+def arm_strength(model, torque_nmm: float, limit: str = "ratcheting") -> dict:
+    """The arm at an output torque [N mm] (the drive's limit, :func:`drive_limit`, named by ``limit``):
+    stresses [MPa], margins, loads per hole.
+
+    Returns ``{"torque_n_m", "limit", "bar_root_mpa", "bolt_bearing_mpa", "margin", "ok", "yield_mpa",
     "holes": [{"radius_mm", "force_n", "kg"}]}``; the margin is yield over the larger stress.
     """
     md = measuring_dims(model)
@@ -47,7 +57,7 @@ def arm_strength(model, torque_nmm: float) -> dict:
     Fb = 2 * torque_nmm / (n * circle)
     bearing = Fb / (SCREWS[md.screw].diameter * md.thickness)
     margin = PETG_YIELD / max(bar, bearing)
-    return {"torque_n_m": torque_nmm / 1e3, "bar_root_mpa": bar, "bolt_bearing_mpa": bearing, "bolt_force_n": Fb,
+    return {"torque_n_m": torque_nmm / 1e3, "limit": limit, "bar_root_mpa": bar, "bolt_bearing_mpa": bearing, "bolt_force_n": Fb,
             "margin": margin, "ok": margin >= MARGIN, "yield_mpa": PETG_YIELD,
             "holes": [{"radius_mm": r, "force_n": torque_nmm / r, "kg": torque_nmm / r / G} for r in md.load_holes]}
 
@@ -56,6 +66,6 @@ def arm_line(a: dict) -> str:
     """``hdgear rate``'s line for a printed kit's torque arm."""
     holes = ", ".join(f"{h['kg']:.3g} kg at {h['radius_mm']:g} mm" for h in a["holes"])
     verdict = "OK" if a["ok"] else f"WEAK (below the margin {MARGIN:g}: widen the bar in torque_arm.scad)"
-    return (f"torque arm at the ratcheting torque {a['torque_n_m']:.3g} N m: bar root {a['bar_root_mpa']:.3g} MPa, "
+    return (f"torque arm at the {a['limit']} torque {a['torque_n_m']:.3g} N m: bar root {a['bar_root_mpa']:.3g} MPa, "
             f"bolt holes {a['bolt_bearing_mpa']:.3g} MPa against PETG's {a['yield_mpa']:g} MPa yield, margin "
-            f"{a['margin']:.2f}: {verdict}; it ratchets with {holes}")
+            f"{a['margin']:.2f}: {verdict}; the drive {'ratchets' if a['limit'] == 'ratcheting' else 'buckles'} with {holes}")

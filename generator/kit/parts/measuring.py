@@ -35,8 +35,9 @@ from generator.kit.parts.registry import register
 
 #: The torque the arm is sized for [N m]: the demo's predicted static ratcheting torque, 152.6 N m
 #: (`hdgear rate examples/demo.toml`, FE level 2, docs/ratings.md; the upper bound of the running
-#: drive's), rounded up to the next 10 N m. `hdgear rate` checks every kit's arm at that kit's own
-#: ratcheting torque (generator/ratings/arm.py) and says WEAK where it is under the margin.
+#: drive's), rounded up to the next 10 N m. `hdgear rate` checks every kit's arm at the most that
+#: kit's drive passes on, the lower of its ratcheting and buckling torques (generator/ratings/arm.py
+#: drive_limit), and says WEAK where it is under the margin.
 ARM_TORQUE = 160.0
 #: Tensile yield strength of PETG printed flat, loaded along the layers [MPa]: 47 +- 2 MPa
 #: (Prusament PETG technical data sheet, ISO 527-1/-2, horizontally printed specimens).
