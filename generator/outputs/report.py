@@ -200,7 +200,7 @@ def write_report(gs, out_dir, phases: int = 72, figure_format: str = "png", forc
 def _ratcheting_margins(gs, rating: dict) -> list[dict]:
     """The ratcheting torque over the rated torque for each listed wave generator type (``[kit]
     wave_generators``; else the configured one, from `rating`). The other types at hdgear check's
-    coarser FE level (generator.ratings.fe.CHECK_LEVEL; 3-6 % below the rating level)."""
+    coarser FE level (generator.ratings.fe.CHECK_LEVEL; +1.3 to +9.9 % from the rating level, docs/ratings.md round 5)."""
     v = {r["row"]: r["value"] for r in rating["rows"]}
     out = [{"type": gs["wave_generator.type"], "ratcheting_n_m": v["ratcheting torque"],
             "rated_n_m": v["rated torque"], "level": "rating"}]
