@@ -120,18 +120,55 @@ def svg_loops(path: Path) -> list[np.ndarray]:
 
 
 def loop_crossings(loops, centre, rho) -> np.ndarray:
-    """Polar angles about `centre` where the loops' edges cross the circle of radius rho [rad]."""
-    out = []
-    for p in loops:
-        a, b = p - centre, np.roll(p, -1, axis=0) - centre
+    """Polar angles about `centre` where the loops' edges cross the circle of radius rho [rad]
+    (for many circles about one centre, :class:`LoopCircles` computes each edge's part once)."""
+    return LoopCircles(loops, centre)(rho)
+
+
+class LoopCircles:
+    """The loops' edges about `centre`, ready for :meth:`__call__`: the polar angles where they
+    cross a circle of radius rho [rad], as :func:`loop_crossings` finds them.
+
+    Each edge a -> b (a + s d, d = b - a, 0 <= s < 1) crosses |x| = rho where
+    s^2 |d|^2 + 2 s a.d + |a|^2 - rho^2 = 0. |d|^2, a.d and |a|^2 do not depend on rho: computed
+    here once for every edge of every loop. A call solves only the edges whose distance range
+    from the centre (nearest point of the segment to its farther end) holds rho, with a margin of
+    1e-7 rho + 1e-9 mm so that rounding drops no edge the quadratic would accept (same formula,
+    same hits as solving every edge).
+    """
+
+    def __init__(self, loops, centre):
+        centre = np.asarray(centre, float)
+        if not len(loops):
+            self._n = 0
+            return
+        a = np.concatenate([p - centre for p in loops])
+        b = np.concatenate([np.roll(p, -1, axis=0) - centre for p in loops])
         d = b - a
-        # |a + s d| = rho: s^2 |d|^2 + 2 s a.d + |a|^2 - rho^2 = 0, 0 <= s < 1
-        A, B, C = np.einsum("ij,ij->i", d, d), 2 * np.einsum("ij,ij->i", a, d), np.einsum("ij,ij->i", a, a) - rho ** 2
+        A, B, C0 = np.einsum("ij,ij->i", d, d), 2 * np.einsum("ij,ij->i", a, d), np.einsum("ij,ij->i", a, a)
+        # the segment's nearest point to the centre: s* = -a.d / |d|^2 clipped to [0, 1]
+        s_near = np.clip(-B / (2 * np.where(A > 0, A, 1)), 0.0, 1.0)
+        r_lo = np.hypot(*(a + s_near[:, None] * d).T)
+        r_hi = np.maximum(np.hypot(*a.T), np.hypot(*b.T))
+        order = np.argsort(r_lo, kind="stable")
+        self._a, self._d, self._A, self._B, self._C0 = a[order], d[order], A[order], B[order], C0[order]
+        self._r_lo, self._r_hi = r_lo[order], r_hi[order]
+        self._n = len(a)
+
+    def __call__(self, rho) -> np.ndarray:
+        if not self._n:
+            return np.zeros(0)
+        tol = 1e-7 * rho + 1e-9
+        k = np.searchsorted(self._r_lo, rho + tol, side="right")       # edges coming nearer than rho
+        sel = np.flatnonzero(self._r_hi[:k] >= rho - tol)             # ... and reaching beyond it
+        a, d, A, B = self._a[sel], self._d[sel], self._A[sel], self._B[sel]
+        C = self._C0[sel] - rho ** 2
         disc = B * B - 4 * A * C
         ok = (disc >= 0) & (A > 0)
+        out = []
         for sign in (-1.0, 1.0):
             s = np.where(ok, (-B + sign * np.sqrt(np.maximum(disc, 0))) / (2 * np.where(A > 0, A, 1)), -1)
             hit = ok & (s >= 0) & (s < 1)
             q = a[hit] + s[hit, None] * d[hit]
             out.append(np.arctan2(q[:, 1], q[:, 0]))
-    return np.concatenate(out) if out else np.zeros(0)
+        return np.concatenate(out)

@@ -22,7 +22,7 @@ from generator.cli import main
 from generator.outputs.scad import scad_parts
 from generator.foundation.layout import scad_file
 from generator.geometry.wave_generators import wave_types
-from openscad_util import loop_crossings, needs_openscad, problems, run, svg_loops
+from openscad_util import LoopCircles, needs_openscad, problems, run, svg_loops
 from cli_util import run_cli as cli
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -295,10 +295,11 @@ def test_rendered_profiles_keep_the_backlash(capsys, tmp_path):
     gaps = []
     # The common depth, and densely just below where the computed gap is smallest (the tip corner).
     r_min = float(np.nanmin(state.min_radius[i]))
+    cross_fs, cross_cs = LoopCircles(loops["fs"], centre), LoopCircles(loops["cs"], centre)
     for rho in np.concatenate([np.linspace(cs.tip_radius + 1e-3, cs.root_radius - 1e-3, 60),
                                np.linspace(r_min - 0.05, r_min - 1e-5, 40)]):
-        f = loop_crossings(loops["fs"], centre, rho)
-        c = loop_crossings(loops["cs"], centre, rho)
+        f = cross_fs(rho)
+        c = cross_cs(rho)
         f = f[np.abs(f) < math.pi / gs.z2]            # the critical tooth's flanks (one tooth in the space)
         if len(f) < 2:
             continue                                  # above its tip or below the common depth

@@ -29,7 +29,7 @@ from generator.config.reader import load_config
 from generator.design.gear_design import design_of
 from generator.foundation.layout import scad_file
 from cli_util import run_cli
-from openscad_util import loop_crossings, needs_openscad, render, svg_loops
+from openscad_util import LoopCircles, needs_openscad, render, svg_loops
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "examples" / "paper.toml")
@@ -159,11 +159,12 @@ def _export_gap(loops_fs, loops_cs, centre, lo, hi, z2):
     has the tooth's flank and both CS flanks on the circle): a 241-circle scan, then scipy's bounded
     Brent between the neighbours of the smallest (each end of the valid range found by bisection)."""
     from scipy.optimize import minimize_scalar
+    cross_fs, cross_cs = LoopCircles(loops_fs, centre), LoopCircles(loops_cs, centre)   # the edges' rho-free part once
 
     def g(rho, side):
-        f = loop_crossings(loops_fs, centre, rho)
+        f = cross_fs(rho)
         f = f[np.abs(f) < math.pi / z2]
-        c = loop_crossings(loops_cs, centre, rho)
+        c = cross_cs(rho)
         if len(f) < 2:
             return math.nan
         below, above = c[c < f.min()], c[c > f.max()]
@@ -260,3 +261,28 @@ def test_backlash_matches_the_openscad_export(capsys, tmp_path, pair):
         if pair == "s-tooth/conjugate" and phase == 0.0:     # the issue's count: 30 on 17 circles, 34 exported
             assert len(export_near) == len(computed_near) == 34
     print(f"{pair}: largest |export - computed| {worst * 1e3:.3f} um")
+
+
+def test_loop_circles_find_every_crossing():
+    """The export tests' circle crossings (openscad_util.LoopCircles: each edge's rho-free part once,
+    only the edges whose distance range holds rho solved) against the same quadratic solved on every
+    edge for every circle: the same angles, bit for bit, on random loops with a repeated point, at
+    random radii and at vertices' own radii (where the pruning's margin matters)."""
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        loops = [rng.normal(0, 3, (int(rng.integers(3, 60)), 2)) for _ in range(int(rng.integers(1, 4)))]
+        loops[0][-1] = loops[0][0]
+        centre = rng.normal(0, 1, 2)
+        a = np.concatenate([p - centre for p in loops])
+        d = np.concatenate([np.roll(p, -1, axis=0) - centre for p in loops]) - a
+        cross = LoopCircles(loops, centre)
+        for rho in [*rng.uniform(0, 8, 20), *np.hypot(*a[:6].T)]:
+            A, B, C = (d * d).sum(1), 2 * (a * d).sum(1), (a * a).sum(1) - rho ** 2
+            disc = B * B - 4 * A * C
+            want = []
+            for sign in (-1.0, 1.0):
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    s = (-B + sign * np.sqrt(disc)) / (2 * A)
+                q = a + s[:, None] * d
+                want += [math.atan2(y, x) for (x, y), ok in zip(q, (A > 0) & (disc >= 0) & (s >= 0) & (s < 1)) if ok]
+            assert np.array_equal(np.sort(cross(rho)), np.sort(want)), rho
