@@ -276,9 +276,13 @@ test: $(VENV)/.installed | test-tools
 # Every numeric field's range ends and near-limits, each built in OpenSCAD or refused in one line
 # (tests/test_range_ends.py; make test runs three of them), and every placed part's safe-to-edit
 # Customizer number at two values, refused by an assert or checked on the assembled meshes
-# (tests/test_safe_edits.py; make test runs two of them and the check's self-test).
+# (tests/test_safe_edits.py; make test runs two of them and the check's self-test); then the cases
+# of other files that make test leaves to this target (marker ranges: the same check on another
+# profile pair or example, RANGES_ELSEWHERE).
+RANGES_ELSEWHERE := tests/test_profiles_cli.py tests/test_flank_gap_exact.py
 test-ranges: $(VENV)/.installed | test-tools
 	$(PY) -m pytest $(PYTEST_JOBS) tests/test_range_ends.py tests/test_safe_edits.py
+	$(PY) -m pytest $(PYTEST_JOBS) -m ranges $(RANGES_ELSEWHERE)
 
 # Every plate of the demo sliced by PrusaSlicer, its objects and settings read back from the G-code
 # (tests/test_plates.py, marker plates; minutes, the flexspline alone takes one or two), and every

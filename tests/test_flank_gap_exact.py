@@ -11,7 +11,8 @@ refines by golden section. Checked here
   (profile_2d), for all four profile pairs, one phase each: the gap along the circle measured
   on the exported polygons (circle-edge crossings, the minimum over the depth found by a dense
   scan and scipy's bounded Brent), tooth by tooth for every tooth within 15 um of contact,
-  within 0.3 um; and the count of teeth within min_backlash + 5 um the same as the export's.
+  within 0.3 um; and the count of teeth within min_backlash + 5 um the same as the export's
+  (make test: the S tooth and the involute pair; make test-ranges: all four).
 """
 
 from __future__ import annotations
@@ -198,15 +199,24 @@ def _export_gap(loops_fs, loops_cs, centre, lo, hi, z2):
     return np.array(out)
 
 
+#: The pairs whose export make test compares (the issue's S tooth and the plain involute pair); the
+#: other two carry the marker `ranges` (make test-ranges). In make test their OpenSCAD exports are
+#: still compared with the emitted data, to 1 um, by tests/test_profiles_cli.py's
+#: test_rendered_conjugate_parts (the demo's double-arc and involute teeth in their conjugate rings).
+EXPORT_IN_MAKE_TEST = ("s-tooth/conjugate", "involute/involute")
+
+
 @needs_openscad
-@pytest.mark.parametrize("pair", list(PAIRS))
+@pytest.mark.parametrize("pair", [p if p in EXPORT_IN_MAKE_TEST else pytest.param(p, marks=pytest.mark.ranges)
+                                  for p in PAIRS])
 def test_backlash_matches_the_openscad_export(capsys, tmp_path, pair):
     """`hdgear backlash` (meshing.mesh_state) against OpenSCAD's own SVG exports of the circular
     spline and the assembled flexspline at one phase per pair (0, 1.3 and 95 deg spread over the
     pairs; the phase does not change the model, only where the teeth sit), every tooth within
     15 um of contact:
     each flank's smallest gap along the circle within 0.3 um, and the same teeth within
-    min_backlash + 5 um as the export (but for a tooth within 0.3 um of that edge)."""
+    min_backlash + 5 um as the export (but for a tooth within 0.3 um of that edge).
+    make test runs EXPORT_IN_MAKE_TEST; make test-ranges the other two pairs."""
     overrides = pair_set(pair)
     gs = load_config(PAPER, overrides)
     folder = tmp_path / "out"

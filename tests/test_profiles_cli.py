@@ -74,10 +74,19 @@ def test_profile_parameters_reach_the_tooth():
     assert load_config(PAPER, ["flexspline.profile=s-tooth"]).root_radius == pytest.approx(st.root_radius)
 
 
-@pytest.mark.parametrize("example", [PAPER, DEMO])
-@pytest.mark.parametrize("profile", ["double-arc", "s-tooth", "involute"])
+#: The (example, profile) pairs make test checks with all five wave generators: both examples, each
+#: profile at least once; the other three pairs (the same checks on another example) carry the
+#: marker `ranges` and run in `make test-ranges`.
+CHECKED_IN_MAKE_TEST = {(PAPER, "s-tooth"), (DEMO, "double-arc"), (DEMO, "involute")}
+
+
+@pytest.mark.parametrize("example, profile", [
+    pytest.param(e, p, marks=() if (e, p) in CHECKED_IN_MAKE_TEST else pytest.mark.ranges)
+    for p in ("double-arc", "s-tooth", "involute") for e in (PAPER, DEMO)])
 @pytest.mark.slow
 def test_check_passes_for_every_wave_generator(capsys, example, profile):
+    """hdgear check passes, with the profile's conjugate ring, for every wave generator type.
+    make test runs CHECKED_IN_MAKE_TEST; make test-ranges the other pairs."""
     for kind in wave_types():
         code, out, err = _cli(capsys, "check", example, "--set", f"flexspline.profile={profile}",
                               "--set", "circular_spline.profile=conjugate",
