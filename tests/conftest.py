@@ -159,13 +159,17 @@ def paper_csv():
     return d
 
 
-#: The test files that take longest (measured with --durations, 2026-12-22), longest first. With
-#: `make test`'s two workers and --dist loadfile a file runs on one worker; the files are handed
-#: out in collection order, so these go first and the short ones fill in at the end (longest
+#: The test files that take longest (measured CPU with rusage per file, 2026-12-22), about longest
+#: first. With `make test`'s two workers and --dist loadfile a file runs on one worker; the files are
+#: handed out in collection order, so these go first and the short ones fill in at the end (longest
 #: first, not alphabetical: the run is not left waiting on one long file started last).
-LONG_FILES = ("test_profiles_cli.py", "test_placements.py", "test_flank_gap_exact.py", "test_demo.py", "test_kit.py",
-              "test_design.py", "test_wave_generators.py", "test_hostile.py", "test_output_folder.py",
-              "test_profiles_conjugate.py", "test_bundle.py", "test_safe_edits.py", "test_analysis_compare.py")
+#: test_placements.py goes first: its renders of every type's printed parts (render_cached) are the
+#: ones test_demo.py, test_wave_generators.py, test_kit.py and test_bundle.py then copy, so those
+#: come after the other long files, when test_placements has rendered them.
+LONG_FILES = ("test_placements.py", "test_profiles_cli.py", "test_design.py", "test_output_folder.py",
+              "test_flank_gap_exact.py", "test_profiles_conjugate.py", "test_demo.py", "test_hostile.py",
+              "test_wave_generators.py", "test_ratings.py", "test_kit.py", "test_bundle.py", "test_safe_edits.py",
+              "test_analysis_compare.py")
 
 
 def pytest_collection_modifyitems(session, config, items):

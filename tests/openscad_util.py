@@ -69,23 +69,40 @@ _RENDERED: dict = {}
 CACHE_ENV = "HDGEAR_TEST_RENDER_CACHE"
 
 
+def _command_of(text: bytes) -> bytes:
+    """The command a generated file's header says regenerates it (b"" if none is given): the
+    line after "regenerate with:" in the first lines, as ``//   hdgear scad ... --out DIR``."""
+    lines = text.split(b"\n")[:10]
+    for i, line in enumerate(lines[:-1]):
+        if line.endswith(b"regenerate with:") and lines[i + 1].startswith(b"//   "):
+            return lines[i + 1][len(b"//   "):].strip()
+    return b""
+
+
 def _render_key(scad: Path, defines, suffix: str) -> str:
-    """The render's identity: the file's text but its header's regenerate line (the command, which
-    names the output folder), the data file and the shared dimensions beside it, the defines."""
+    """The render's identity: the file's text, the data file and the shared dimensions beside it,
+    and the defines, each text without the command that made it (the header's regenerate line
+    and the data check's message name the command and the output folder, not the geometry: a part
+    emitted by ``hdgear scad ... --out A`` renders as the same part emitted by ``emit(model, B)``)."""
     import hashlib
     here = Path(scad).parent
     text = Path(scad).read_bytes()
+    command = _command_of(text)
+
+    def own(data: bytes) -> bytes:
+        return data.replace(command, b"") if command else data
+    text = own(text)
     h = hashlib.sha256(b"\n".join(line for line in text.split(b"\n")[:8] if not line.startswith(b"//   hdgear "))
                        + b"\n".join(text.split(b"\n")[8:]))
     for name in ("gear_set_points.scad", "../gear_set_points.scad", "kit_fits.scad"):
         f = here / name
-        h.update(f.read_bytes() if f.is_file() else b"-")
+        h.update(own(f.read_bytes()) if f.is_file() else b"-")
     h.update(repr((defines, suffix)).encode())
     return h.hexdigest()
 
 
 def render_cached(scad: Path, out: Path, *defines: str, timeout: float = 180) -> tuple[str, float]:
-    """:func:`render`, but a file whose text (its regenerate line aside), data file, shared
+    """:func:`render`, but a file whose text (the command that made it aside), data file, shared
     dimensions (kit_fits.scad) and defines were rendered before in this test run, by this process
     or another of it (CACHE_ENV), is copied from that render instead (the library files are this
     checkout's, the same for every render). Returns what that render returned."""

@@ -28,7 +28,7 @@ from generator.kit.build import build_model
 from generator.outputs.bundle import bundle_parts, bundle_text, tokens, write_bundles
 from generator.outputs.print_mass import stl_volume
 from generator.outputs.scad import emit
-from openscad_util import needs_openscad, problems, render, run
+from openscad_util import needs_openscad, problems, render, render_cached, run
 from test_customizer import customizer_params
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -191,7 +191,7 @@ def test_a_bundle_alone_renders_the_parts_mesh(name, demo_out, tmp_path):
     shutil.copy(demo_out / layout.bundle_file(name), tmp_path / f"{name}.scad")
     assert [p.name for p in tmp_path.iterdir()] == [f"{name}.scad"]
     render(tmp_path / f"{name}.scad", tmp_path / "bundle.stl")           # exit 0, no warning
-    render(demo_out / layout.scad_file(name), tmp_path / "part.stl")
+    render_cached(demo_out / layout.scad_file(name), tmp_path / "part.stl")   # the demo's part: test_placements' render
     v_part, v_bundle = stl_volume(tmp_path / "part.stl"), stl_volume(tmp_path / "bundle.stl")
     assert v_part > 100 and abs(v_bundle - v_part) <= 1e-9 * v_part, (v_part, v_bundle)
     np.testing.assert_array_equal(_bbox(tmp_path / "bundle.stl"), _bbox(tmp_path / "part.stl"))

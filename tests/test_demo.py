@@ -51,7 +51,7 @@ from generator.kit.print_size import print_sizes
 from generator.geometry.wave_generators import wave_types
 from conftest import hardware_of, one_type_per_hardware_kind
 from mesh_util import cylinder, polygons, solid
-from openscad_util import OPENSCAD, needs_openscad, render
+from openscad_util import OPENSCAD, needs_openscad, render, render_cached
 from tool_guard import uses
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -273,8 +273,10 @@ def kits(tmp_path_factory):
         jobs += [(kind, p, d / scad_file(p), d / part_file(p, "stl"), ()) for p in parts]
         jobs.append((kind, "loft", d / scad_file("assembly"), d / "loft.stl", tuple(ONLY["flexspline"])))
         out[kind] = {"model": model, "dir": d, "stl": {}}
+    # render_cached: the same files (and the rollers' lofts at phase 0, the same defines) are
+    # test_placements.py's drive fixture's, rendered once in a test run
     with ThreadPoolExecutor(max_workers=2) as pool:
-        list(pool.map(lambda j: render(j[2], j[3], *j[4]), jobs))
+        list(pool.map(lambda j: render_cached(j[2], j[3], *j[4]), jobs))
     for kind, part, _, stl, _ in jobs:
         out[kind]["stl"][part] = trimesh.load(stl)
     for kind in wave_types()[1:]:

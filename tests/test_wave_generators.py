@@ -33,7 +33,7 @@ from generator.foundation.layout import scad_file
 from generator.kit.build import build_model
 from generator.geometry.wave_generators import BUILTIN_TYPES, registry, unregister, wave_class, wave_types
 from generator.kit.hardware_kinds import CAM, DISKS, ROLLERS, hardware_kind
-from openscad_util import OPENSCAD, needs_openscad, problems, render, run
+from openscad_util import OPENSCAD, needs_openscad, problems, render, render_cached, run
 from conftest import import_file
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -246,8 +246,10 @@ def test_every_type_builds_from_the_demo_alone(capsys, tmp_path):
             if key not in csg_seen:
                 csg_seen[key] = (kind, name)
                 jobs.append((kind, name, folder / scad_file(name), tmp_path / f"{kind}-{name}.stl"))
+    # render_cached: the printed parts of each type are test_placements.py's (and the kit parts
+    # test_kit.py's), rendered once in a test run
     with ThreadPoolExecutor(max_workers=2) as pool:
-        list(pool.map(lambda j: render(j[2], j[3]), jobs))
+        list(pool.map(lambda j: render_cached(j[2], j[3]), jobs))
     for kind, name, _, stl in jobs:
         mesh = trimesh.load(stl)
         assert mesh.is_watertight and mesh.volume > 0, (kind, name)
