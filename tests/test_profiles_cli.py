@@ -131,6 +131,15 @@ def _emitted_pair(example, profile, kind="four-roller"):
     return gs, d, hole
 
 
+def _nearest_radius(loop: np.ndarray) -> float:
+    """The smallest distance from the origin to the closed polyline's segments [mm]."""
+    a = loop
+    d = np.roll(loop, -1, axis=0) - a
+    dd = np.einsum("ij,ij->i", d, d)
+    s = np.clip(-np.einsum("ij,ij->i", a, d) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
+    return float(np.hypot(*(a + s[:, None] * d).T).min())
+
+
 def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygon=None) -> float:
     """Smallest distance between the hole's and the ring's boundaries, negative unless the ring lies
     inside the hole with no crossing [mm] (segment trees: both directions, vertex to segment)."""
@@ -143,16 +152,18 @@ def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygo
     if len(th.query(rs, predicate="intersects")[0]) or not shapely.contains_xy(poly, ring[:, 0], ring[:, 1]).all():
         return -1.0
     # Nearest neighbours within a bound only (a bounded search is fast), the bound growing until
-    # some are found.
-    def nearest(tree, pts):
-        geoms = shapely.points(pts)
+    # some are found. A vertex nearer to the origin than the tree's segments come, less the bound,
+    # has none within it (|p| >= |q| - cap for q on a segment): left out of that bound's search.
+    def nearest(tree, pts, r_min=-np.inf):
+        r = np.hypot(pts[:, 0], pts[:, 1])
         for cap in (0.02, 0.3, 3.0):
-            d = tree.query_nearest(geoms, max_distance=cap, return_distance=True)[1]
+            near = pts[r >= r_min - cap - 1e-9]
+            d = tree.query_nearest(shapely.points(near), max_distance=cap, return_distance=True)[1]
             if len(d):
                 return d.min()
-        return tree.query_nearest(geoms, return_distance=True)[1].min()
+        return tree.query_nearest(shapely.points(pts), return_distance=True)[1].min()
 
-    d1 = nearest(th, ring)
+    d1 = nearest(th, ring, _nearest_radius(hole))
     # Hole vertices farther out than the ring's highest point plus d1 cannot be nearer.
     near = hole[np.hypot(hole[:, 0], hole[:, 1]) <= np.hypot(ring[:, 0], ring[:, 1]).max() + d1]
     d2 = [nearest(shapely.STRtree(rs), near)] if len(near) else [d1]
