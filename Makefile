@@ -279,7 +279,7 @@ test: $(VENV)/.installed | test-tools
 # (tests/test_safe_edits.py; make test runs two of them and the check's self-test); then the cases
 # of other files that make test leaves to this target (marker ranges: the same check on another
 # profile pair or example, RANGES_ELSEWHERE).
-RANGES_ELSEWHERE := tests/test_profiles_cli.py tests/test_flank_gap_exact.py
+RANGES_ELSEWHERE := tests/test_profiles_cli.py tests/test_flank_gap_exact.py tests/test_design.py tests/test_hostile.py
 test-ranges: $(VENV)/.installed | test-tools
 	$(PY) -m pytest $(PYTEST_JOBS) tests/test_range_ends.py tests/test_safe_edits.py
 	$(PY) -m pytest $(PYTEST_JOBS) -m ranges $(RANGES_ELSEWHERE)

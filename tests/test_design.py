@@ -129,8 +129,15 @@ ACCEPTED = {
 }
 
 
+#: The accepted neighbours that are a field's range end (just below its limit): make test-ranges
+#: (marker ranges), beside tests/test_range_ends.py's; make test evaluates the other two (another
+#: gear set size and material, and the dual-disk's automatic width).
+NEAR_LIMITS = {"clearance just below the limit", "backlash just below the limit"}
+
+
 @needs_openscad
-@pytest.mark.parametrize("case", list(ACCEPTED))
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.ranges) if c in NEAR_LIMITS else c
+                                  for c in ACCEPTED])
 def test_accepted_neighbours_render_every_part(capsys, tmp_path, case):
     r = judge(capsys, tmp_path, DEMO, sets(*ACCEPTED[case]))
     for c in FULL + ("scad",):

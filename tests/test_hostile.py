@@ -455,7 +455,11 @@ def test_the_command_line_never_names_a_staging_copy(capsys, tmp_path, monkeypat
     assert line == f"hdgear: error: {tmp_path}/o/print/spacer.scad: cannot write (No space left on device)"
 
 
-@pytest.mark.parametrize("value", ["Bob's", "x';touch PWNED;echo '", "`touch PWNED`", "a;touch PWNED", 'q"uote'])
+#: make test quotes a value with a quote and a ';' and one with backquotes (each case costs a make
+#: run that makes the folder's parts.mk, about 1.5 s); the other three (the marker ranges) in make test-ranges.
+@pytest.mark.parametrize("value", [pytest.param(v, marks=pytest.mark.ranges) if v in ("Bob's", "a;touch PWNED", 'q"uote')
+                                   else v for v in ("Bob's", "x';touch PWNED;echo '", "`touch PWNED`", "a;touch PWNED",
+                                                    'q"uote')])
 def test_make_quotes_the_guide_options_by_its_own_rules(make, tmp_path, value):
     r = make(f"OUT={tmp_path}/o", f"GUIDE_SIZE={value}", f"GUIDE_STEPS={value}", "guide", dry=True)
     quoted = "'" + value.replace("'", "'\\''") + "'"

@@ -195,7 +195,11 @@ def test_emitted_data_does_not_overlap_at_72_phases(example, profile, step):
 
 # --- what OpenSCAD renders -------------------------------------------------------------------
 @pytest.mark.parametrize("example, profile, angles", [
-    (PAPER, "s-tooth", (0.0, 95.0)), (DEMO, "double-arc", (37.5, 212.5)),
+    # make test-ranges (marker ranges): in make test, the paper's S-tooth export is compared with the
+    # model, tooth by tooth to 0.3 um, by test_flank_gap_exact.py::test_backlash_matches_the_openscad_export
+    # [s-tooth/conjugate], and every file of a conjugate gear set evaluated by the two demo cases here
+    pytest.param(PAPER, "s-tooth", (0.0, 95.0), marks=pytest.mark.ranges),
+    (DEMO, "double-arc", (37.5, 212.5)),
     (DEMO, "involute", tuple(5.0 * k for k in range(0, 72, 9)))])
 @pytest.mark.render
 def test_rendered_conjugate_parts(capsys, tmp_path, example, profile, angles):
