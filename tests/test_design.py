@@ -22,7 +22,7 @@ from generator.cli import main
 from generator.outputs.scad import scad_parts
 from generator.foundation.layout import scad_file
 from generator.geometry.wave_generators import wave_types
-from openscad_util import loop_crossings, needs_openscad, problems, run, svg_loops
+from openscad_util import LoopCircles, needs_openscad, problems, run, svg_loops
 from cli_util import run_cli as cli
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -129,8 +129,15 @@ ACCEPTED = {
 }
 
 
+#: The accepted neighbours that are a field's range end (just below its limit): make test-ranges
+#: (marker ranges), beside tests/test_range_ends.py's; make test evaluates the other two (another
+#: gear set size and material, and the dual-disk's automatic width).
+NEAR_LIMITS = {"clearance just below the limit", "backlash just below the limit"}
+
+
 @needs_openscad
-@pytest.mark.parametrize("case", list(ACCEPTED))
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.ranges) if c in NEAR_LIMITS else c
+                                  for c in ACCEPTED])
 def test_accepted_neighbours_render_every_part(capsys, tmp_path, case):
     r = judge(capsys, tmp_path, DEMO, sets(*ACCEPTED[case]))
     for c in FULL + ("scad",):
@@ -295,10 +302,11 @@ def test_rendered_profiles_keep_the_backlash(capsys, tmp_path):
     gaps = []
     # The common depth, and densely just below where the computed gap is smallest (the tip corner).
     r_min = float(np.nanmin(state.min_radius[i]))
+    cross_fs, cross_cs = LoopCircles(loops["fs"], centre), LoopCircles(loops["cs"], centre)
     for rho in np.concatenate([np.linspace(cs.tip_radius + 1e-3, cs.root_radius - 1e-3, 60),
                                np.linspace(r_min - 0.05, r_min - 1e-5, 40)]):
-        f = loop_crossings(loops["fs"], centre, rho)
-        c = loop_crossings(loops["cs"], centre, rho)
+        f = cross_fs(rho)
+        c = cross_cs(rho)
         f = f[np.abs(f) < math.pi / gs.z2]            # the critical tooth's flanks (one tooth in the space)
         if len(f) < 2:
             continue                                  # above its tip or below the common depth

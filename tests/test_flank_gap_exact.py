@@ -11,7 +11,8 @@ refines by golden section. Checked here
   (profile_2d), for all four profile pairs, one phase each: the gap along the circle measured
   on the exported polygons (circle-edge crossings, the minimum over the depth found by a dense
   scan and scipy's bounded Brent), tooth by tooth for every tooth within 15 um of contact,
-  within 0.3 um; and the count of teeth within min_backlash + 5 um the same as the export's.
+  within 0.3 um; and the count of teeth within min_backlash + 5 um the same as the export's
+  (make test: the S tooth and the involute pair; make test-ranges: all four).
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from generator.config.reader import load_config
 from generator.design.gear_design import design_of
 from generator.foundation.layout import scad_file
 from cli_util import run_cli
-from openscad_util import loop_crossings, needs_openscad, render, svg_loops
+from openscad_util import LoopCircles, needs_openscad, render, svg_loops
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "examples" / "paper.toml")
@@ -159,11 +160,12 @@ def _export_gap(loops_fs, loops_cs, centre, lo, hi, z2):
     has the tooth's flank and both CS flanks on the circle): a 241-circle scan, then scipy's bounded
     Brent between the neighbours of the smallest (each end of the valid range found by bisection)."""
     from scipy.optimize import minimize_scalar
+    cross_fs, cross_cs = LoopCircles(loops_fs, centre), LoopCircles(loops_cs, centre)   # the edges' rho-free part once
 
     def g(rho, side):
-        f = loop_crossings(loops_fs, centre, rho)
+        f = cross_fs(rho)
         f = f[np.abs(f) < math.pi / z2]
-        c = loop_crossings(loops_cs, centre, rho)
+        c = cross_cs(rho)
         if len(f) < 2:
             return math.nan
         below, above = c[c < f.min()], c[c > f.max()]
@@ -197,15 +199,24 @@ def _export_gap(loops_fs, loops_cs, centre, lo, hi, z2):
     return np.array(out)
 
 
+#: The pairs whose export make test compares (the issue's S tooth and the plain involute pair); the
+#: other two carry the marker `ranges` (make test-ranges). In make test their OpenSCAD exports are
+#: still compared with the emitted data, to 1 um, by tests/test_profiles_cli.py's
+#: test_rendered_conjugate_parts (the demo's double-arc and involute teeth in their conjugate rings).
+EXPORT_IN_MAKE_TEST = ("s-tooth/conjugate", "involute/involute")
+
+
 @needs_openscad
-@pytest.mark.parametrize("pair", list(PAIRS))
+@pytest.mark.parametrize("pair", [p if p in EXPORT_IN_MAKE_TEST else pytest.param(p, marks=pytest.mark.ranges)
+                                  for p in PAIRS])
 def test_backlash_matches_the_openscad_export(capsys, tmp_path, pair):
     """`hdgear backlash` (meshing.mesh_state) against OpenSCAD's own SVG exports of the circular
     spline and the assembled flexspline at one phase per pair (0, 1.3 and 95 deg spread over the
     pairs; the phase does not change the model, only where the teeth sit), every tooth within
     15 um of contact:
     each flank's smallest gap along the circle within 0.3 um, and the same teeth within
-    min_backlash + 5 um as the export (but for a tooth within 0.3 um of that edge)."""
+    min_backlash + 5 um as the export (but for a tooth within 0.3 um of that edge).
+    make test runs EXPORT_IN_MAKE_TEST; make test-ranges the other two pairs."""
     overrides = pair_set(pair)
     gs = load_config(PAPER, overrides)
     folder = tmp_path / "out"
@@ -260,3 +271,28 @@ def test_backlash_matches_the_openscad_export(capsys, tmp_path, pair):
         if pair == "s-tooth/conjugate" and phase == 0.0:     # the issue's count: 30 on 17 circles, 34 exported
             assert len(export_near) == len(computed_near) == 34
     print(f"{pair}: largest |export - computed| {worst * 1e3:.3f} um")
+
+
+def test_loop_circles_find_every_crossing():
+    """The export tests' circle crossings (openscad_util.LoopCircles: each edge's rho-free part once,
+    only the edges whose distance range holds rho solved) against the same quadratic solved on every
+    edge for every circle: the same angles, bit for bit, on random loops with a repeated point, at
+    random radii and at vertices' own radii (where the pruning's margin matters)."""
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        loops = [rng.normal(0, 3, (int(rng.integers(3, 60)), 2)) for _ in range(int(rng.integers(1, 4)))]
+        loops[0][-1] = loops[0][0]
+        centre = rng.normal(0, 1, 2)
+        a = np.concatenate([p - centre for p in loops])
+        d = np.concatenate([np.roll(p, -1, axis=0) - centre for p in loops]) - a
+        cross = LoopCircles(loops, centre)
+        for rho in [*rng.uniform(0, 8, 20), *np.hypot(*a[:6].T)]:
+            A, B, C = (d * d).sum(1), 2 * (a * d).sum(1), (a * a).sum(1) - rho ** 2
+            disc = B * B - 4 * A * C
+            want = []
+            for sign in (-1.0, 1.0):
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    s = (-B + sign * np.sqrt(disc)) / (2 * A)
+                q = a + s[:, None] * d
+                want += [math.atan2(y, x) for (x, y), ok in zip(q, (A > 0) & (disc >= 0) & (s >= 0) & (s < 1)) if ok]
+            assert np.array_equal(np.sort(cross(rho)), np.sort(want)), rho

@@ -74,10 +74,19 @@ def test_profile_parameters_reach_the_tooth():
     assert load_config(PAPER, ["flexspline.profile=s-tooth"]).root_radius == pytest.approx(st.root_radius)
 
 
-@pytest.mark.parametrize("example", [PAPER, DEMO])
-@pytest.mark.parametrize("profile", ["double-arc", "s-tooth", "involute"])
+#: The (example, profile) pairs make test checks with all five wave generators: both examples, each
+#: profile at least once; the other three pairs (the same checks on another example) carry the
+#: marker `ranges` and run in `make test-ranges`.
+CHECKED_IN_MAKE_TEST = {(PAPER, "s-tooth"), (DEMO, "double-arc"), (DEMO, "involute")}
+
+
+@pytest.mark.parametrize("example, profile", [
+    pytest.param(e, p, marks=() if (e, p) in CHECKED_IN_MAKE_TEST else pytest.mark.ranges)
+    for p in ("double-arc", "s-tooth", "involute") for e in (PAPER, DEMO)])
 @pytest.mark.slow
 def test_check_passes_for_every_wave_generator(capsys, example, profile):
+    """hdgear check passes, with the profile's conjugate ring, for every wave generator type.
+    make test runs CHECKED_IN_MAKE_TEST; make test-ranges the other pairs."""
     for kind in wave_types():
         code, out, err = _cli(capsys, "check", example, "--set", f"flexspline.profile={profile}",
                               "--set", "circular_spline.profile=conjugate",
@@ -122,6 +131,15 @@ def _emitted_pair(example, profile, kind="four-roller"):
     return gs, d, hole
 
 
+def _nearest_radius(loop: np.ndarray) -> float:
+    """The smallest distance from the origin to the closed polyline's segments [mm]."""
+    a = loop
+    d = np.roll(loop, -1, axis=0) - a
+    dd = np.einsum("ij,ij->i", d, d)
+    s = np.clip(-np.einsum("ij,ij->i", a, d) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
+    return float(np.hypot(*(a + s[:, None] * d).T).min())
+
+
 def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygon=None) -> float:
     """Smallest distance between the hole's and the ring's boundaries, negative unless the ring lies
     inside the hole with no crossing [mm] (segment trees: both directions, vertex to segment)."""
@@ -134,16 +152,18 @@ def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygo
     if len(th.query(rs, predicate="intersects")[0]) or not shapely.contains_xy(poly, ring[:, 0], ring[:, 1]).all():
         return -1.0
     # Nearest neighbours within a bound only (a bounded search is fast), the bound growing until
-    # some are found.
-    def nearest(tree, pts):
-        geoms = shapely.points(pts)
+    # some are found. A vertex nearer to the origin than the tree's segments come, less the bound,
+    # has none within it (|p| >= |q| - cap for q on a segment): left out of that bound's search.
+    def nearest(tree, pts, r_min=-np.inf):
+        r = np.hypot(pts[:, 0], pts[:, 1])
         for cap in (0.02, 0.3, 3.0):
-            d = tree.query_nearest(geoms, max_distance=cap, return_distance=True)[1]
+            near = pts[r >= r_min - cap - 1e-9]
+            d = tree.query_nearest(shapely.points(near), max_distance=cap, return_distance=True)[1]
             if len(d):
                 return d.min()
-        return tree.query_nearest(geoms, return_distance=True)[1].min()
+        return tree.query_nearest(shapely.points(pts), return_distance=True)[1].min()
 
-    d1 = nearest(th, ring)
+    d1 = nearest(th, ring, _nearest_radius(hole))
     # Hole vertices farther out than the ring's highest point plus d1 cannot be nearer.
     near = hole[np.hypot(hole[:, 0], hole[:, 1]) <= np.hypot(ring[:, 0], ring[:, 1]).max() + d1]
     d2 = [nearest(shapely.STRtree(rs), near)] if len(near) else [d1]
@@ -175,7 +195,11 @@ def test_emitted_data_does_not_overlap_at_72_phases(example, profile, step):
 
 # --- what OpenSCAD renders -------------------------------------------------------------------
 @pytest.mark.parametrize("example, profile, angles", [
-    (PAPER, "s-tooth", (0.0, 95.0)), (DEMO, "double-arc", (37.5, 212.5)),
+    # make test-ranges (marker ranges): in make test, the paper's S-tooth export is compared with the
+    # model, tooth by tooth to 0.3 um, by test_flank_gap_exact.py::test_backlash_matches_the_openscad_export
+    # [s-tooth/conjugate], and every file of a conjugate gear set evaluated by the two demo cases here
+    pytest.param(PAPER, "s-tooth", (0.0, 95.0), marks=pytest.mark.ranges),
+    (DEMO, "double-arc", (37.5, 212.5)),
     (DEMO, "involute", tuple(5.0 * k for k in range(0, 72, 9)))])
 @pytest.mark.render
 def test_rendered_conjugate_parts(capsys, tmp_path, example, profile, angles):
