@@ -200,12 +200,18 @@ def test_bill_of_materials_lists_the_kit(kit):
     hk = kit["hk"]
     assert items[f"ball bearing {hk.bearing.name}"] == 2       # the output stage's pair
     # the ledge's, the hub bolts' (in the output hub) and the load face's
-    assert items["heat-set insert M3"] == hk.bolt_count + model_hub_bolts(kit) + hk.load_bolts[0]
-    assert items["hex nut M3"] == 1          # the wave generator's clamp's only
     cl = hk.clamp
+    # and the wave generator's clamp's, which holds its set screw (a nut only where no insert can)
+    assert items["heat-set insert M3"] == hk.bolt_count + model_hub_bolts(kit) + hk.load_bolts[0] + (cl.insert is not None)
+    assert items.get("hex nut M3", 0) == (cl.insert is None)
     assert items[f"set screw M3 x {cl.length}"] == 1
-    # the set screw from the D-flat: through the whole nut's slot, and ending inside the boss
-    assert cl.reach + cl.length >= cl.nut_offset + cl.nut_width + 0.5 and cl.reach + cl.length <= cl.outside
+    # the set screw from the D-flat: ending inside the insert (>= 1.5 d in it), or through the whole nut's
+    # slot, and inside the boss
+    if cl.insert is not None:
+        assert cl.reach + cl.length <= cl.insert_span[1] and cl.engaged >= 1.5 * 3.0
+    else:
+        assert cl.reach + cl.length >= cl.nut_offset + cl.nut_width + 0.5
+    assert cl.reach + cl.length <= cl.outside
     # the ledge's, the cup's hub's, the motor's, the flange's, the torque arm's into the load
     # inserts (kit/parts/measuring.py) and one on each roller's peg (hardware_kinds.peg_retainer)
     rollers = len(kit["model"].wave_parts.centers) if kit["model"].wave_parts.retainer else 0

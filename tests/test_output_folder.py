@@ -38,11 +38,12 @@ EXPECTED = {*(scad_file(p) for p in scad_parts() if p != "crank"),   # the demo'
             *(f"lib/{f}" for f in library_files()), "bom.csv", "bom.json", "bom.md",
             # the bought parts' models for `hdgear placements`: the output bearings, the rollers, the motor and its two
             # shafts, the mounting screws, the rollers' screws and washers; every other fastener: the circular
-            # spline's (M3 x 25) and the cup's hub bolts (M3 x 30), the motor's (M3 x 8), the torque arm's (M3 x 35),
-            # the nuts, the inserts and the clamp's set screw
+            # spline's and the torque arm's (M3 x 30), the cup's hub bolts (M3 x 35), the motor's (M3 x 8), the
+            # inserts, the clamp's insert and its set screw
             *(f"hardware/{f}.stl" for f in ("bearing_6806", "bearing_608", "nema17", "nema17_shaft", "nema17_rear_shaft",
-                                            "screw_M4x16", "screw_M3x6", "washer_3.2x9x0.8", "screw_M3x25", "screw_M3x30",
-                                            "screw_M3x8", "screw_M3x35", "nut_M3", "insert_M3", "set_screw_M3x5"))}
+                                            "screw_M4x16", "screw_M3x6", "washer_3.2x9x0.8", "screw_M3x30",
+                                            "screw_M3x8", "screw_M3x35", "insert_M3", "clamp_insert_M3",
+                                            "set_screw_M3x6"))}
 #: A change that rewrites most files (the data, every part that shows the width, ...).
 CHANGE = ["flexspline.width=12"]
 
