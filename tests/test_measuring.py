@@ -104,18 +104,35 @@ def test_arm_strength_reads_the_model(model):
 
 
 def test_arm_section_from_the_margin(model):
-    """The kit sizes the arm's section (measuring.arm_section) for ARM_TORQUE with ARM_MARGIN: checked by the
-    ratings' own stresses (arm_strength, written the other way round). At ARM_TORQUE the bar's root has the
-    margin to its rounding (the width up to 0.1 mm: within 1 %), the bolts' holes at least it (the plate goes up
-    to a stock screw's length), and a torque 2 % higher is under it."""
-    from generator.kit.parts.measuring import ARM_MARGIN, ARM_TORQUE, PETG_YIELD, arm_section
+    """The kit sizes the arm's section (measuring.arm_section) for its design torque (arm_torque: the cup's
+    buckling torque, at most ARM_TORQUE) with ARM_MARGIN: checked by the ratings' own stresses (arm_strength, written the other
+    way round). There the bar's root has the margin to its rounding (the width up to 0.1 mm: within 1 %),
+    the bolts' holes at least it (the plate goes up to a stock screw's length), and a torque 2 % higher is
+    under it. The design torque is `hdgear rate`'s buckling row, computed there from the design's curve."""
+    from generator.design import design_of
+    from generator.kit.parts.measuring import ARM_MARGIN, ARM_TORQUE, PETG_YIELD, arm_section, arm_torque
+    from generator.ratings.rate import buckling_torque
+    T = arm_torque(model)
+    assert T == pytest.approx(min(ARM_TORQUE * 1e3, buckling_torque(design_of(model.gear_set))), rel=1e-12)
+    assert T < ARM_TORQUE * 1e3       # the demo's cup buckles below the cap: its arm is sized for its cup
     md = measuring_dims(model)
-    a = arm_strength(model, ARM_TORQUE * 1e3)
+    a = arm_strength(model, T)
     assert PETG_YIELD / a["bar_root_mpa"] == pytest.approx(ARM_MARGIN, rel=0.01)
     assert PETG_YIELD / a["bar_root_mpa"] >= ARM_MARGIN and PETG_YIELD / a["bolt_bearing_mpa"] >= ARM_MARGIN
-    assert a["ok"] and not arm_strength(model, 1.02 * ARM_TORQUE * 1e3)["ok"]
-    h, _ = arm_section(ARM_TORQUE * 1e3, 0.5 * md.pad, max(md.load_holes), md.bolts[0], md.bolts[2], 3.0)
+    assert a["ok"] and not arm_strength(model, 1.02 * T)["ok"]
+    h, _ = arm_section(T, 0.5 * md.pad, max(md.load_holes), md.bolts[0], md.bolts[2], 3.0)
     assert md.thickness >= h and md.width <= md.pad
+
+
+def test_torsional_buckling_closed_form():
+    """Donnell's torsional buckling (analysis.strain.torsional_buckling) against its formula written out,
+    and its scaling: t^(9/4) at a given r and L (2 pi r^2 t tau_cr, tau_cr ~ t^(5/4)), L^(-1/2)."""
+    from generator.analysis.strain import torsional_buckling
+    E, t, r, L = 2000.0, 1.6, 40.0, 48.0
+    tau = 0.67 * 0.747 * E * (t / r) ** 1.25 * (r / L) ** 0.5
+    assert torsional_buckling(E, t, r, L) == pytest.approx(2 * 3.141592653589793 * r * r * t * tau, rel=1e-12)
+    assert torsional_buckling(E, 2 * t, r, L) / torsional_buckling(E, t, r, L) == pytest.approx(2 ** 2.25)
+    assert torsional_buckling(E, t, r, 4 * L) / torsional_buckling(E, t, r, L) == pytest.approx(0.5)
 
 
 @pytest.mark.slow

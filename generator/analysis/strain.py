@@ -97,6 +97,25 @@ MATERIALS = {
 }
 
 
+#: Torsional buckling of a thin cylinder of moderate length (Donnell 1933, NACA Report 479;
+#: Timoshenko & Gere, Theory of Elastic Stability, 2nd ed., 11.12; NASA SP-8007 eq. 11 with the
+#: correlation factor gamma = 1, i.e. the theoretical value): tau_cr = 0.747 E (t/r)^(5/4) (r/L)^(1/2).
+DONNELL = 0.747
+#: NASA SP-8007 (1968, rev. 1972), section 4.2.2: the correlation (knock-down) factor for thin
+#: cylinders in torsion, gamma = 0.67, the lower bound of the tests; the same for every design.
+TORSION_GAMMA = 0.67
+
+
+def torsional_buckling(modulus_mpa: float, wall: float, radius: float, length: float) -> float:
+    """Torsional buckling torque of a thin cylinder [N mm]: T_b = 2 pi r^2 t tau_cr,
+    tau_cr = gamma 0.747 E (t/r)^(5/4) (r/L)^(1/2) (Donnell; NASA SP-8007's gamma = 0.67).
+
+    E [MPa], wall t, mid-radius r and length L [mm]. The cup's (``hdgear rate``'s buckling row) and the
+    most a drive on that cup passes on to the kit's torque arm (generator/kit/parts/measuring.py)."""
+    tau = TORSION_GAMMA * DONNELL * modulus_mpa * (wall / radius) ** 1.25 * (radius / length) ** 0.5
+    return 2 * math.pi * radius * radius * wall * tau
+
+
 def bending_strain(gs: GearSet, kind: str | None = None, samples: int = 4096):
     """theta [rad] and eps(theta) [-] over a period, with every break point included."""
     curve = gs.curve(kind)

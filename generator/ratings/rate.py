@@ -16,7 +16,7 @@ from scipy.linalg import cholesky, solve_triangular
 from scipy.optimize import nnls
 
 from generator.analysis.meshing import mesh_state
-from generator.analysis.strain import MATERIALS, strain_summary
+from generator.analysis.strain import MATERIALS, strain_summary, torsional_buckling
 from generator.foundation.errors import ConfigError
 from generator.kit.hardware_kinds import hardware_kind
 from generator.kit.model import cup_dims
@@ -33,13 +33,6 @@ E_STEEL = 206.0e3                 # MPa
 #: Illinois Eng. Exp. Station Bull. 335; as in Shigley's Mechanical Engineering Design, ch. 14):
 #: Kt = H + (s / rho)^L (s / h)^M.
 DOLAN_H, DOLAN_L, DOLAN_M = 0.18, 0.15, 0.45
-#: Torsional buckling of a thin cylinder of moderate length (Donnell 1933, NACA Report 479;
-#: Timoshenko & Gere, Theory of Elastic Stability, 2nd ed., 11.12; NASA SP-8007 eq. 11 with the
-#: correlation factor gamma = 1, i.e. the theoretical value): tau_cr = 0.747 E (t/r)^(5/4) (r/L)^(1/2).
-DONNELL = 0.747
-#: NASA SP-8007 (1968, rev. 1972), section 4.2.2: the correlation (knock-down) factor for thin
-#: cylinders in torsion, gamma = 0.67, the lower bound of the tests; the same for every design.
-TORSION_GAMMA = 0.67
 #: The cup of a machined design (gear_set.manufacture = "machined"): a catalogue cup-type flexspline,
 #: not the printed kit's. Length from the open end to the diaphragm CUP_LENGTH x the pitch diameter,
 #: and its wall CUP_WALL x the wall under the teeth (the cup wall is turned thinner than the tooth
@@ -737,9 +730,7 @@ def buckling_torque(design) -> float:
     gs = design.gs
     E = MATERIALS[gs["flexspline.material"]]["modulus_gpa"] * 1e3
     t, L = rating_cup(gs)
-    r = design.curve.r_m
-    tau = TORSION_GAMMA * DONNELL * E * (t / r) ** 1.25 * (r / L) ** 0.5
-    return 2 * math.pi * r * r * t * tau
+    return torsional_buckling(E, t, design.curve.r_m, L)
 
 
 def root_geometry(gs) -> dict:

@@ -25,7 +25,9 @@ import math
 
 from dataclasses import dataclass
 
+from generator.analysis.strain import MATERIALS, torsional_buckling
 from generator.foundation.catalogue import SCREW_LENGTHS, SCREWS
+from generator.foundation.errors import GeometryError
 from generator.foundation.layout import part_file
 from generator.kit.dims import Placement3D
 from generator.kit.housing import INSERT
@@ -33,20 +35,20 @@ from generator.kit.parts.base import GuideStep, Kind, Part, row, with_output
 from generator.kit.parts.gears import RIGID, petg
 from generator.kit.parts.registry import register
 
-#: The torque the arm is sized for [N m]: the demo's predicted static ratcheting torque, 152.6 N m
-#: (`hdgear rate examples/demo.toml`, FE level 2, docs/ratings.md; the upper bound of the running
-#: drive's), rounded up to the next 10 N m. `hdgear rate` checks every kit's arm at the most that
-#: kit's drive passes on, the lower of its ratcheting and buckling torques (generator/ratings/arm.py
-#: drive_limit), and says WEAK where it is under the margin.
+#: The most torque the arm is built for [N m], a demonstrator drive's: the demo's predicted static
+#: ratcheting torque, 152.6 N m (`hdgear rate examples/demo.toml`, docs/ratings.md), rounded up to the next
+#: 10 N m. A larger drive's arm would need a plate thicker than any stock screw reaches through (the paper
+#: set's cup buckles at 10 kN m): it is built for this and `hdgear rate` says WEAK where the drive passes
+#: on more. A smaller cup's arm is sized for that cup (:func:`arm_torque`).
 ARM_TORQUE = 160.0
 #: Tensile yield strength of PETG printed flat, loaded along the layers [MPa]: 47 +- 2 MPa
 #: (Prusament PETG technical data sheet, ISO 527-1/-2, horizontally printed specimens).
 PETG_YIELD = 47.0
-#: The least margin (yield / stress) the arm has at ARM_TORQUE (a held load creeps).
+#: The least margin (yield / stress) the arm has at its design torque, :func:`arm_torque` (a held load creeps).
 ARM_MARGIN = 2.0
 #: The arm's least plate thickness [mm] (an M3 x 25 into the inserts). The torque bends the plate in its
 #: own plane (the layers' plane, the strong one), so thickness counts once and width squared, and the
-#: bolts bear on it: :func:`arm_section` sizes both from ARM_TORQUE and ARM_MARGIN.
+#: bolts bear on it: :func:`arm_section` sizes both from :func:`arm_torque` and ARM_MARGIN.
 ARM_THICKNESS = 20.0
 #: The pointer's width as a fraction of the load bar's.
 POINTER_WIDTH = 0.5
@@ -133,11 +135,28 @@ def arm_section(torque_nmm: float, r0: float, R: float, n: int, circle: float, d
     return h, w
 
 
+def arm_torque(model) -> float:
+    """The torque the arm is sized for [N mm]: the cup's torsional buckling torque
+    (:func:`generator.analysis.strain.torsional_buckling` on the kit's cup, `hdgear rate`'s buckling
+    row), at most ARM_TORQUE. A drive on this cup passes on no more than its buckling torque, whatever
+    its teeth carry: a buckled cup folds and carries less. `hdgear rate` checks the arm at the lower of
+    the ratcheting and buckling torques (generator/ratings/arm.py drive_limit) and says WEAK where it
+    is under the margin (a drive above ARM_TORQUE)."""
+    gs = model.gear_set
+    E = MATERIALS[gs["flexspline.material"]]["modulus_gpa"] * 1e3
+    return min(ARM_TORQUE * 1e3, torsional_buckling(E, model.cup.wall, gs.neutral_radius, model.cup.length))
+
+
 def _arm_thickness(size: str, insert_length: float, least: float = ARM_THICKNESS) -> float:
-    """The arm's plate: `least`, or the next 0.5 mm up that a stock screw takes into the insert."""
+    """The arm's plate: `least`, or the next 0.5 mm up that a stock screw takes into the insert; one
+    line naming kit.measuring where no stock screw is that long."""
     t = math.ceil(2 * least - 1e-9) / 2
     while not any(0.7 * insert_length - 1e-9 <= L - t <= insert_length + 1e-9 for L in SCREW_LENGTHS):
         t += 0.5
+        if t > SCREW_LENGTHS[-1]:
+            raise GeometryError(f"kit.measuring: the torque arm needs a plate of {least:.1f} mm, thicker than the "
+                                f"longest stock {size} screw ({SCREW_LENGTHS[-1]} mm) reaches through into its insert; "
+                                f"set kit.measuring = false")
     return t
 
 
@@ -160,8 +179,9 @@ def measuring_dims(model) -> MeasuringDims:
     holes = tuple(r for r in (HOLE_PITCH * k for k in range(2, 40))
                   if r + 0.5 * LOAD_HOLE + HOLE_EDGE <= reach_max and (r + room < 0.5 * dial_bore or r - room > rim))
     reach = holes[-1] + 0.5 * LOAD_HOLE + HOLE_EDGE if holes else rim
-    # the section from the margin at ARM_TORQUE (arm_section), the bar no wider than the pad it leaves
-    T, d = ARM_TORQUE * 1e3, SCREWS[hk.load_screw].diameter
+    # the section from the margin at the cup's buckling torque (arm_torque, arm_section), the bar no wider
+    # than the pad it leaves
+    T, d = arm_torque(model), SCREWS[hk.load_screw].diameter
     r0, R = 0.5 * hk.load_disc, max(holes) if holes else reach
     thickness = _arm_thickness(hk.load_screw, INSERT[hk.load_screw][1], arm_section(T, r0, R, n, circle, d)[0])
     z_arm = hk.z_load - thickness
