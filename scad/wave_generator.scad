@@ -467,47 +467,41 @@ function hd_wave_generator_disk_layers(disk_width, gap=1) =
 
 
 // Module: hd_wave_generator_spacer()
-// Synopsis: A spacer tube for the axial stack (e.g. between the flexspline's hub and the wave generator); one extrusion.
+// Synopsis: A spacer tube for the axial stack (e.g. between the flexspline's hub and the wave generator), with an optional bolted foot; one polyhedron or extrusion.
 // Topics: Harmonic Drive, Wave Generator
 // See Also: hd_wave_generator_rollers(), hd_wave_generator_disks(), hd_wave_generator_cam()
 // Usage:
-//   hd_wave_generator_spacer(outside, inside, length, [chamfer=], [spigot=], [turned=]);
+//   hd_wave_generator_spacer(outside, inside, length, [chamfer=], [foot=], [holes=]);
 // Description:
 //   A tube of `outside` and `inside` diameter standing on z = 0, `length`
 //   mm tall, printed upright.  In a printed harmonic drive it stands on the
-//   flexspline's hub inside the bolt heads and holds the wave generator at
-//   the tooth ring's height; the shaft (if any) passes through it freely.
-//   With `chamfer` > 0 the outer edge of both ends is cut at 45 degrees
-//   (a rotate_extrude() of the chamfered section instead of a linear
-//   extrusion), so the first layer's elephant foot does not make it bind.
-//   With `spigot` = [diameter, height] a spigot of that diameter reaches
-//   below z = 0 (the spacer's foot is a shoulder round it): it goes into the
-//   flexspline hub's centre bore, so the spacer is located on the hub, not
-//   on a shaft (its end chamfered by the same `chamfer`, up to a third of
-//   its height).  With `floor` > 0 the spigot is solid (for a hub bore too
-//   small to keep a wall round the inside): the bore stops `floor` mm above
-//   the foot, and the spigot may be narrower than `inside`.  Either way it is
-//   a single primitive: no 3D boolean.
+//   flexspline's hub and holds the wave generator at the tooth ring's
+//   height; the shaft (if any) passes through it freely.  With `chamfer` > 0
+//   the outer edge of both ends is cut at 45 degrees, so the first layer's
+//   elephant foot does not make it bind.
+//   With `foot` = [diameter, thickness] the tube stands on a flange of that
+//   diameter and thickness (z in [0, thickness]; the chamfer then cuts the
+//   flange's bottom edge and the tube's top edge), and `holes` = [count,
+//   diameter, circle] are cut through the flange at 360 i / count degrees
+//   from +x on that circle: the hub's own bolts go through them, their heads
+//   clamp the flange on the hub, so the spacer is held on the hub both ways
+//   and centred by the bolts, not by a shaft.  Printed as placed, the
+//   flange on the bed.  One polyhedron (the flange's faces with their holes
+//   one face polygon each, _hd_face()): no 3D boolean.
 // Arguments:
-//   outside = outside diameter [mm], > inside.
-//   inside = inside diameter [mm], >= 0 (0: a solid rod).
-//   length = length along z [mm], > 0.
+//   outside = outside diameter of the tube [mm], > inside.
+//   inside = inside diameter [mm], >= 0 (0: a solid rod; > 0 with a foot).
+//   length = length along z, the foot included [mm], > 0.
 //   ---
-//   chamfer = 45-degree chamfer on the outer edges [mm], >= 0 and < min(length / 2, (outside - inside) / 2). Default: 0
-//   spigot = undef, or [diameter, height]: inside < diameter < outside (0 < diameter < outside with `floor`), height > 0 [mm]. Default: undef
-//   floor = with a spigot: 0 for a hollow one, > 0 (and < length) for a solid one under a floor that thick [mm]. Default: 0
-//   turned = true: with a spigot, turned over as it prints (z -> length - z: its top end on z = 0, the spigot above `length`). Default: false
+//   chamfer = 45-degree chamfer on the outer edges [mm], >= 0 and < min(length / 2, (outside - inside) / 2) (with a foot: < its thickness too). Default: 0
+//   foot = undef, or [diameter, thickness]: outside < diameter, 0 < thickness < length [mm]. Default: undef
+//   holes = with a foot: undef, or [count, diameter, circle]: count >= 1, each hole between the tube and the foot's edge (less the chamfer), apart from its neighbours [mm]. Default: undef
 // Example(3D): A 14 x 6 mm spacer, 40 mm long, with 0.4 mm chamfers.
 //   hd_wave_generator_spacer(14, 6, 40, chamfer = 0.4, $fn = 64);
-module hd_wave_generator_spacer(outside, inside, length, chamfer=0, spigot=undef, turned=false, floor=0) {
+// Example(3D): On a 31 mm foot 3 mm thick, six 3.4 mm holes on a 22.5 mm circle.
+//   hd_wave_generator_spacer(14, 6.15, 40, chamfer = 0.4, foot = [31, 3], holes = [6, 3.4, 22.5]);
+module hd_wave_generator_spacer(outside, inside, length, chamfer=0, foot=undef, holes=undef) {
     who = "hd_wave_generator_spacer()";
-    ok0 = assert(is_num(floor) && floor >= 0 && floor < length && (floor == 0 || !is_undef(spigot)),
-                 str(who, ": floor must be 0, or with a spigot a number > 0 and < length (", length, " mm), got ", floor))
-          assert(is_undef(spigot) || (is_list(spigot) && len(spigot) == 2 && is_num(spigot[0])
-                                      && spigot[0] > (floor > 0 ? 0 : inside) && spigot[0] < outside && _hd_pos(spigot[1])),
-                 str(who, ": spigot must be undef or [diameter, height] with ", floor > 0 ? "0" : str("inside (", inside, " mm)"),
-                     " < diameter < outside (", outside, " mm) and height > 0, got ", spigot))
-          true;
     ok = assert(is_num(inside) && inside >= 0, str(who, ": inside must be a number >= 0 (mm), got ", inside))
          assert(is_num(outside) && outside > inside,
                 str(who, ": outside must be a number > inside (", inside, " mm), got ", outside))
@@ -515,22 +509,45 @@ module hd_wave_generator_spacer(outside, inside, length, chamfer=0, spigot=undef
          assert(is_num(chamfer) && chamfer >= 0 && chamfer < min(length / 2, (outside - inside) / 2),
                 str(who, ": chamfer must be a number >= 0 and < min(length / 2, (outside - inside) / 2) (",
                     min(length / 2, (outside - inside) / 2), " mm), got ", chamfer))
+         assert(is_undef(foot) || (is_list(foot) && len(foot) == 2 && is_num(foot[0]) && foot[0] > outside
+                                   && _hd_pos(foot[1]) && foot[1] < length && chamfer < foot[1] && inside > 0),
+                str(who, ": foot must be undef or [diameter, thickness] with diameter > outside (", outside,
+                    " mm), chamfer (", chamfer, " mm) < thickness < length (", length, " mm) and inside > 0, got ", foot))
+         assert(is_undef(holes) || (!is_undef(foot) && is_list(holes) && len(holes) == 3 && is_num(holes[0])
+                                    && holes[0] >= 1 && holes[0] == round(holes[0]) && _hd_pos(holes[1]) && _hd_pos(holes[2])
+                                    && holes[2] / 2 - holes[1] / 2 > outside / 2 + 1e-6
+                                    && holes[2] / 2 + holes[1] / 2 < foot[0] / 2 - chamfer - 1e-6
+                                    && (holes[0] == 1 || holes[1] < holes[2] * sin(180 / holes[0]) - 1e-6)),
+                str(who, ": holes must be undef, or with a foot [count, diameter, circle]: each hole outside the tube (",
+                    outside, " mm) and inside the foot (", foot[0], " mm less the chamfer), apart from its neighbours, got ",
+                    holes))
          true;
     ro = outside / 2;
     ri = inside / 2;
-    if (!is_undef(spigot)) {
-        rs = spigot[0] / 2;
-        h = spigot[1];
-        rh = floor > 0 ? 0 : ri;     // the spigot's hole: none where it is solid
-        cs = min(chamfer, h / 3, (rs - rh) / 2);
-        sec = concat([[rh, -h]], cs > 0 ? [[rs - cs, -h], [rs, cs - h]] : [[rs, -h]],
-                     chamfer > 0 ? [[rs, 0], [ro - chamfer, 0], [ro, chamfer], [ro, length - chamfer],
-                                    [ro - chamfer, length]]
-                                 : [[rs, 0], [ro, 0], [ro, length]],
-                     floor > 0 ? [[ri, length], [ri, floor], [0, floor]] : [[ri, length]]);
-        // turned over in the section itself (no mirror()): the top end's z stays exactly 0
-        rotate_extrude(convexity = 2)
-            polygon(turned ? [for (i = [len(sec) - 1:-1:0]) [sec[i][0], length - sec[i][1]]] : sec);
+    if (!is_undef(foot)) {
+        rf = foot[0] / 2;
+        t = foot[1];
+        c = chamfer;
+        // (r, z) counter-clockwise: the foot's bottom, its edge (chamfered), its top out to the tube,
+        // the tube (chamfered at its top end), the bore down
+        profile = _hd_chain(concat([[ri, 0]], c > 0 ? [[rf - c, 0], [rf, c]] : [[rf, 0]], [[rf, t], [ro, t]],
+                                   c > 0 ? [[ro, length - c], [ro - c, length]] : [[ro, length]], [[ri, length]]));
+        np = len(profile);
+        bot = 1;                    // the ring of the foot's bottom face's outer edge
+        top = c > 0 ? 3 : 2;        // the ring of the foot's top face's outer edge (its inner edge: top + 1)
+        n = _hd_frag(rf);           // rotate_extrude() takes the widest radius's facet count
+        count = is_undef(holes) ? 0 : holes[0];
+        hn = is_undef(holes) ? 0 : max(12, _hd_frag(holes[1] / 2));
+        hl = [for (i = [0:1:count - 1]) let(a = 360 * i / count)
+                 _hd_circle_pts(holes[1] / 2, hn, holes[2] / 2 * [cos(a), sin(a)], a)];
+        rings = concat(_hd_revolve_rings(profile, n), [for (h = hl) each [[h, 0], [h, t]]]);
+        off = _hd_offsets([for (r = rings) r[0]]);
+        loop = function(r) _hd_ring_loop(rings, off, r);
+        _hd_polyhedron(rings, concat(
+            [for (i = [0:np - 1]) if (i != 0 && i != top) each _hd_wall(off[i], off[(i + 1) % np], n)],
+            [_hd_flip(_hd_face(loop(bot), concat([loop(0)], [for (j = [0:1:count - 1]) loop(np + 2 * j)]))),
+             _hd_face(loop(top), concat([loop(top + 1)], [for (j = [0:1:count - 1]) loop(np + 2 * j + 1)]))],
+            [for (j = [0:1:count - 1]) each _hd_wall(off[np + 2 * j], off[np + 2 * j + 1], hn, hole=true)]));
     } else if (chamfer > 0)
         rotate_extrude(convexity = 2)
             polygon([[ri, 0], [ro - chamfer, 0], [ro, chamfer], [ro, length - chamfer], [ro - chamfer, length],

@@ -183,13 +183,15 @@ def test_the_hand_crank_lists_the_608_once():
     assert by_item(rows)["crank"][0]["section"] == "print" and by_item(rows)["knob"][0]["section"] == "print"
 
 
-def test_the_paper_lists_its_m3_x_35_once():
-    """The paper's circular spline screws and hub screws are both M3 x 35: one row of 18 + 6 (the demo's
-    cams had M3 x 25 twice before the output stage took two bearings and its hub screws grew)."""
-    model = build_model(load_config(ROOT / "examples" / "paper.toml"))
-    qty = {s.use: s.qty for s in model.housing.screws if s.item == "socket head cap screw M3 x 35"}
+def test_the_paper_lists_its_m3_x_40_once():
+    """With a 23 mm face width the paper's circular spline screws and hub screws are both M3 x 40: one row
+    of 18 + 6 (the demo's cams had M3 x 25 twice before the output stage took two bearings and its hub
+    screws grew; at the paper's own 20 mm they were both M3 x 35 until the hub screws took the spacer's
+    foot into their grip)."""
+    model = build_model(load_config(ROOT / "examples" / "paper.toml", ["flexspline.width=23"]))
+    qty = {s.use: s.qty for s in model.housing.screws if s.item == "socket head cap screw M3 x 40"}
     assert sorted(qty.values()) == [6, 18]
-    (r,) = by_item(bom(model))["socket head cap screw M3 x 35"]
+    (r,) = by_item(bom(model))["socket head cap screw M3 x 40"]
     assert r["qty"] == 24 and all(f"{q}: {u}" in r["use"] for u, q in qty.items())
     assert "the cam's rim" in by_item(bom(model_of("wave_generator.type=cosine-cam")))["grease"][0]["use"]
 

@@ -82,7 +82,7 @@ def test_the_hand_cranks_wave_generator_floats_only_the_crank_play(kind):
     hk, wp, c = model.housing, model.wave_parts, crank_dims(model)
     wg = model.placements["wave_generator"]
     top = wg.z if wg.flip else wg.z + wp.height
-    spacer_top = model.placements["spacer"].z      # turned over: its file's z = 0 is its top
+    spacer_top = model.placements["spacer"].z + model.kit.spacer_length      # standing on its foot on the hub
     # the wave generator's extent at the axis is the spigot's: the socket filled over its depth (>= 0.8 d)
     assert top - spacer_top == pytest.approx(c.spigot) and c.spigot >= 0.8 * c.hex
     # the input bearing's lower face, placed: on the lip, the plate's inner face
@@ -290,7 +290,8 @@ def test_the_crank_refuses_a_collar_that_floats_or_presses(crank):
 
 
 #: A small printed set (D = 60 mm: a 0.2 mm nozzle and M2 screws let its output bearing fit) whose
-#: cup hub's 6 mm bore keeps no wall round the spacer's 6.15 mm inside: the spacer's spigot is solid.
+#: cup hub (21 mm) is narrower than the heads' circle plus two FOOT_RIMs: the spacer's foot stops at the
+#: hub's edge less FOOT_RIM.
 SMALL = ['wave_generator.roller_bearing="auto"', 'printing.screw="M2"', "printing.nozzle=0.2",
          "flexspline.teeth=100", "circular_spline.teeth=102", "flexspline.module=0.6"]
 
@@ -298,36 +299,38 @@ SMALL = ['wave_generator.roller_bearing="auto"', 'printing.screw="M2"', "printin
 @pytest.mark.render
 @pytest.mark.mesh
 @uses("render", "mesh")
-def test_a_small_cups_spacer_has_a_solid_spigot_under_a_floor(tmp_path):
-    """kit_dims: where a hollow spigot would keep less than two nozzle widths round the input hole,
-    it is solid under a SPACER_FLOOR floor (the spacer is still located on the hub, not on the shaft).
-    On the rendered spacer (turned over as it prints): its volume is the section's by Pappus, times
-    the polygon's area factor n sin(2 pi / n) / (2 pi) (OpenSCAD's n for its outer radius); the
-    motor shaft's end (placements) stays above the floor; the spigot's section is a full disc."""
-    from generator.kit.model import SPACER_FLOOR
+def test_a_small_cups_spacer_foot_stays_on_its_hub(tmp_path):
+    """kit_dims: the foot reaches FOOT_RIM outside the hub bolts' heads, or the hub's edge less FOOT_RIM
+    where the hub is narrower; the heads still lie on it with a nozzle width to spare. On the rendered
+    spacer (as it prints, the foot on the bed): its volume is the section's by Pappus times the
+    polygon's area factor n sin(2 pi / n) / (2 pi) (OpenSCAD's n for the foot's radius), less the
+    holes' polygons through the foot; the foot's section has the bore and one hole per hub bolt, the
+    tube's the bore alone."""
+    from generator.foundation.catalogue import SCREWS
+    from generator.kit.model import FOOT_RIM
     model = build_model(load_config(DEMO, SMALL))
-    k, p = model.kit, model.gear_set["printing.nozzle"]
-    assert k.floor == SPACER_FLOOR and k.spigot - k.spacer_inside < 2 * p and k.spigot >= 2 * p
-    assert model.wave_parts.retainer is not None           # and its rollers are held ("auto": a 624 with an M2)
+    k, p, cup = model.kit, model.gear_set["printing.nozzle"], model.cup
+    head = SCREWS["M2"].head_diameter
+    assert cup.bolts[2] + head + 2 * FOOT_RIM > cup.hub_diameter - 2 * FOOT_RIM      # the hub, not the rim, sets it
+    assert k.foot_outside == pytest.approx(cup.hub_diameter - 2 * FOOT_RIM)
+    assert k.foot_outside >= cup.bolts[2] + head + 2 * p and k.foot_holes == cup.bolts
     emit(model, tmp_path)
     stl = tmp_path / "spacer.stl"
     render(tmp_path / scad_file("spacer"), stl)
     import trimesh
     mesh = trimesh.load(stl)
-    ro, ri, rs, L, h, f = (0.5 * k.spacer_outside, 0.5 * k.spacer_inside, 0.5 * k.spigot, k.spacer_length,
-                           k.spigot_length, k.floor)
-    c = p                                                  # the template's chamfer: one nozzle width
-    cs = min(c, h / 3, rs / 2)
+    ro, ri, rf, L, t = 0.5 * k.spacer_outside, 0.5 * k.spacer_inside, 0.5 * k.foot_outside, k.spacer_length, k.foot
+    c = min(p, round(0.5 * (k.spacer_outside - k.spacer_inside) - p, 1))   # the template's chamfer
     ring = lambda a, b, z: math.pi * (b * b - a * a) * z
-    exact = (ring(ri, ro, L) + ring(0, ri, f) + ring(0, rs, h)
-             - 2 * (2 * math.pi * (ro - c / 3) * c * c / 2) - 2 * math.pi * (rs - cs / 3) * cs * cs / 2)
-    n = math.ceil(max(min(360 / 3, 2 * math.pi * ro / 0.3), 5))
-    factor = n * math.sin(2 * math.pi / n) / (2 * math.pi)
-    assert mesh.volume == pytest.approx(exact * factor, rel=2e-3), (mesh.volume, exact * factor)
-    # turned over: the spigot is above z = L; its section there is one disc without a hole
-    sec = polygons(solid(mesh).slice(L + 0.5 * h))
-    assert sec.geom_type == "Polygon" and not sec.interiors and sec.area == pytest.approx(math.pi * rs * rs, rel=2e-3)
-    shaft = [q for q in placements(model, 0.0) if q["name"] == "motor_shaft"][0]
-    from generator.outputs.part_placements import SHAFT_LENGTH
-    end = np.array(shaft["matrix"])[2, 3] - SHAFT_LENGTH
-    assert end > model.cup.hub_thickness + f + 1.0, (end, model.cup.hub_thickness + f)
+    pappus = (ring(ri, rf, t) + ring(ri, ro, L - t)
+              - 2 * math.pi * (rf - c / 3) * c * c / 2 - 2 * math.pi * (ro - c / 3) * c * c / 2)
+    frag = lambda r: math.ceil(max(min(360 / 3, 2 * math.pi * r / 0.3), 5))
+    poly = lambda r, n: 0.5 * n * r * r * math.sin(2 * math.pi / n)
+    n, hn = frag(rf), max(12, frag(0.5 * k.foot_holes[1]))
+    exact = pappus * n * math.sin(2 * math.pi / n) / (2 * math.pi) - k.foot_holes[0] * poly(0.5 * k.foot_holes[1], hn) * t
+    assert mesh.is_watertight and mesh.volume == pytest.approx(exact, rel=1e-4), (mesh.volume, exact)
+    assert mesh.bounds[0][2] == pytest.approx(0.0, abs=1e-6) and mesh.bounds[1][2] == pytest.approx(L, abs=1e-4)
+    foot = polygons(solid(mesh).slice(0.5 * t))
+    tube = polygons(solid(mesh).slice(0.5 * (t + L)))
+    assert foot.geom_type == "Polygon" and len(foot.interiors) == 1 + k.foot_holes[0]
+    assert tube.geom_type == "Polygon" and len(tube.interiors) == 1

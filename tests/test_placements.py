@@ -499,25 +499,36 @@ def test_a_key_reach_is_checked_against_the_picture_of_its_step():
 
 @pytest.mark.parametrize("phase", [30.0])
 def test_the_spacer_is_located_on_the_cup_hub_not_on_the_shaft(drive, phase):
-    """Issue 17 item 3: the spacer's spigot (below the hub's face) sits in the cup hub's bore with the
-    push fit's clearance (printing.journal_fit / 2 radially, the polygons), its shoulder on the hub; the
-    motor shaft's end, which located it before, stays clear of it (the D-bore's clearance and more)."""
+    """Issue 17 item 3: the spacer's foot lies on the cup's hub (its lowest point on the hub's face) under
+    the hub bolts' heads, each head seated on the foot's top (the foot's thickness above the hub), each
+    shank in its foot hole with the hole's clearance, (hole - d) / 2 less the polygons, so that the
+    bolts centre it; the motor shaft's end, which located it before, stays clear of it by more than
+    the play the bolts leave (the D-bore's clearance and more)."""
     sol, rep = report(drive, phase)
     model = drive["model"]
-    by = {p["name"]: p for p in drive["places"][phase]}
-    cup = drive["solid"][by["flexspline"]["file"]].transform(np.array(by["flexspline"]["matrix"])[:3])
-    hub = model.cup.hub_thickness
-    spigot = sol["spacer"].trim_by_plane((0, 0, -1), -hub)
-    lo, hi = spigot.bounding_box()[2], spigot.bounding_box()[5]
-    gap = spigot.min_gap(cup, 1.0)
-    fit = 0.5 * model.gear_set["printing.journal_fit"]
-    print(f"\n{drive['kind']}: spigot z {lo:.2f} to {hi:.2f} in the cup's bore, {gap:.4f} mm from it (fit {fit:g})")
-    assert hi == pytest.approx(hub) and hub - lo == pytest.approx(model.kit.spigot_length, abs=1e-3)
-    assert fit - 0.005 <= gap <= fit + 0.01 and (spigot ^ cup).volume() < 1e-4
+    k, hub = model.kit, model.cup.hub_thickness
+    sp = sol["spacer"]
+    assert sp.bounding_box()[2] == pytest.approx(hub, abs=1e-4)
+    screws = sorted(n for n in sol if n.startswith("hub_screw_"))
+    assert len(screws) == k.foot_holes[0] == model.cup.bolts[0]
+    d = SCREWS[model.gear_set["printing.screw"]].diameter
+    play = 0.5 * (k.foot_holes[1] - d)
+    for n in screws:
+        s = sol[n]
+        head = s.trim_by_plane((0, 0, 1), hub + k.foot + 1e-3)            # the head, above the foot's top
+        shank = s.trim_by_plane((0, 0, -1), -(hub + k.foot - 1e-3))       # the shank, through foot and hub
+        ring = sp.trim_by_plane((0, 0, -1), -(hub + k.foot + 1e-3))       # the foot
+        g_head, g_shank = head.min_gap(sp, 1.0), shank.min_gap(ring, 1.0)
+        assert (s ^ sp).volume() < 1e-4, n
+        assert g_head < 2e-3 and s.bounding_box()[5] > hub + k.foot, (n, g_head)     # seated on the foot
+        assert 0.5 * play <= g_shank <= play + 1e-3, (n, g_shank, play)                # in its hole, centring it
+    print(f"\n{drive['kind']}: the foot on the hub at z {sp.bounding_box()[2]:.4f}, the {len(screws)} heads on its "
+          f"top, each shank {g_shank:.3f} mm from its hole ({play:g} mm radial play)")
     if "motor_shaft" in sol:      # (pair_report stops at 4 TOUCH: measured here)
-        g = sol["spacer"].min_gap(sol["motor_shaft"], 2.0)
+        g = sp.min_gap(sol["motor_shaft"], 2.0)
         print(f"  the motor shaft {g:.3f} mm from the spacer")
-        assert g >= 0.5 * (model.kit.spacer_inside - model.gear_set["wave_generator.shaft_size"]) - 0.01, g
+        assert g >= 0.5 * (k.spacer_inside - model.gear_set["wave_generator.shaft_size"]) - 0.01, g
+        assert g > play, (g, play)     # shifted by the bolts' play, it still clears the shaft
 
 
 def _outermost(vertices, band=0.05):
@@ -769,9 +780,6 @@ def test_placements_command_errors_are_one_line(capsys):
     assert code == 0 and [r.split()[0] for r in rows] == [p["name"] for p in placements(build_model(load_config(DEMO)))]
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="issue 17 item 3, open: standing motor down the spacer drops the 0.5 mm "
-                   "running gap onto the turning wave generator; only its foot on the cup hub (the other way) and "
-                   "its spigot's clearance fit locate it (measured and printed here)")
 def test_the_spacer_is_held_on_a_surface_both_ways(drive):
     """The spacer turns with the cup: held axially on a surface in any orientation means a face of
     something that turns with the cup within 0.05 mm on both sides of it along the axis. Measured on

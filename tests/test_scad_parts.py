@@ -543,11 +543,43 @@ def test_wave_generator_spacer(tmp_path, chamfer):
     assert rel(mesh.volume, ref) < 1e-5, (mesh.volume, ref)
 
 
+@pytest.mark.render
+def test_wave_generator_spacer_on_a_bolted_foot(tmp_path):
+    """The spacer on its foot (issue 17 item 3): one closed polyhedron with a handle per foot hole, flat
+    faces up at the foot's top and the tube's end, down on the bed; its volume the (r, z) section's by
+    Pappus on the fn-gon, less the holes' fn-gons through the foot; each hole where `holes` puts it
+    (the section half way up the foot: the bore, and one hole per bolt centred on the circle)."""
+    fn, OD, ID, L, F, t, c = 64, 14.0, 6.15, 40.0, 31.0, 3.0, 0.4
+    count, hole, circle = 6, 3.4, 22.5
+    mesh, _, _ = export(tmp_path, WAVE, f"hd_wave_generator_spacer({OD}, {ID}, {L}, chamfer = {c}, foot = [{F}, {t}], "
+                        f"holes = [{count}, {hole}, {circle}], $fn = {fn});", "spacer_foot")
+    check_closed(mesh, genus=1 + count)
+    check_flat_faces(mesh, up=(t, L), down=(0.0,))
+    prof = Polygon([(ID / 2, 0), (F / 2 - c, 0), (F / 2, c), (F / 2, t), (OD / 2, t), (OD / 2, L - c), (OD / 2 - c, L),
+                    (ID / 2, L)])
+    xs, ys = np.asarray(prof.exterior.coords).T
+    first_moment = abs(np.sum((xs[:-1] + xs[1:]) * (xs[:-1] * ys[1:] - xs[1:] * ys[:-1]))) / 6
+    holes = count * 0.5 * fn * (hole / 2) ** 2 * math.sin(2 * math.pi / fn) * t
+    ref = fn * math.sin(2 * math.pi / fn) * first_moment - holes
+    assert rel(mesh.volume, ref) < 1e-5, (mesh.volume, ref)
+    # each hole: fn vertices on the bed and fn at the foot's top, all hole / 2 from its centre on the circle
+    v = np.asarray(mesh.vertices)
+    for i in range(count):
+        a = math.radians(360.0 * i / count)
+        d = np.hypot(v[:, 0] - 0.5 * circle * math.cos(a), v[:, 1] - 0.5 * circle * math.sin(a))
+        near = v[d < hole / 2 + 0.05]
+        assert len(near) == 2 * fn and np.allclose(d[d < hole / 2 + 0.05], hole / 2, atol=1e-4), i
+        assert sorted(set(np.round(near[:, 2], 4))) == [0.0, t]
+
+
 KIT_BAD = [
     (FLEX, "hd_flexspline_cup(" + OUT_SMALL + ", 19, 6, 20, 1, 1.2, 16, 3, 5, bolt_holes = [3, 100]);",
      "do not fit in the hub, whose ring between the bore and the hub edge is only 5.5 mm wide"),
     (WAVE, "hd_wave_generator_spacer(6, 8, 10);", "outside must be a number > inside"),
     (WAVE, "hd_wave_generator_spacer(14, 6, 10, chamfer = 5);", "chamfer must be"),
+    (WAVE, "hd_wave_generator_spacer(14, 6, 10, foot = [12, 3]);", "foot must be undef or [diameter, thickness]"),
+    (WAVE, "hd_wave_generator_spacer(14, 6, 10, chamfer = 0.4, foot = [31, 3], holes = [6, 3.4, 30]);",
+     "holes must be undef, or with a foot"),
     (WAVE, "hd_wave_generator_rollers([[30, 0], [-30, 0]], 22, 7, 8, 4, 12, 0, hex = 5, bore_flat = 1);",
      "bore_flat applies to a bore"),
 ]

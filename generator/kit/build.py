@@ -120,13 +120,14 @@ class Kit:
         if not kit.spacer_outside > kit.spacer_inside:
             raise GeometryError(f"wave_generator.shaft_size: the spacer round the {2 * hole_r:.2f} mm input has no "
                                 f"wall left inside the screw heads")
+        # The foot under the hub bolts' heads: each head on it with a nozzle width to spare, the
+        # foot on the hub (kit_dims keeps FOOT_RIM inside the hub's edge where it can).
         wall = 2 * self.gs["printing.nozzle"]
-        if kit.floor == 0 and not kit.spigot - kit.spacer_inside >= wall - 1e-9:
-            raise GeometryError(f"wave_generator.shaft_size: the spacer's {kit.spigot:g} mm spigot in the cup hub's "
-                                f"{cup.bore:g} mm bore leaves no wall round the {kit.spacer_inside:g} mm input hole")
-        if kit.floor > 0 and not kit.spigot >= wall - 1e-9:   # a solid spigot: a printable peg
-            raise GeometryError(f"printing.nozzle: the spacer's solid {kit.spigot:g} mm spigot in the cup hub's "
-                                f"{cup.bore:g} mm bore is thinner than two nozzle widths ({wall:g} mm)")
+        head = SCREWS[self.gs["printing.screw"]].head_diameter
+        if not kit.foot_outside >= circle + head + wall - 1e-9:
+            raise GeometryError(f"printing.screw: the spacer's foot under the cup's hub bolt heads ({head:g} mm on the "
+                                f"{circle:g} mm circle) needs {circle + head + wall:g} mm, more than the flexspline's "
+                                f"{cup.hub_diameter:g} mm hub keeps; allowed: a smaller printing.screw, or a larger gear")
 
     def _check_rim(self):
         gs = self.gs
@@ -265,9 +266,6 @@ def build_model(gs: GearSet, command: str = "", variants: bool = True) -> GearMo
     # a clamped wave generator (every type on a motor shaft) keeps a running gap above the spacer,
     # which then only catches it should the set screw slip; a hand crank's rests on it
     spacer = kit_dims(gs, cup, wp, bottom - cup.hub_thickness - (RUN_GAP if wp.input.kind != "hex" else 0.0))
-    # the spacer prints turned over (its top on the bed, the spigot into the cup's bore up): its file's
-    # z = 0 is its top, at the hub's face + its length
-    places = {**places, "spacer": Placement3D(True, round(cup.hub_thickness + spacer.spacer_length, 4))}
     warnings = kit.warnings(cup, spacer, cs.root_radius + rim)
     space = emitted_space(design) if design.conjugate else None
     model = GearModel(

@@ -291,9 +291,10 @@ def housing_kit(model: GearModel) -> HousingKit:
     load_thickness = round(max(LOAD_DISC, load_depth + LOAD_FLOOR), 2)
     # the cup's hub bolts reach through the journal into inserts whose top is the disc's top (the
     # pocket's ceiling): the shortest stock screw with HUB_ENGAGE d in the insert; the disc is made
-    # thicker where that screw's tip would leave its load face (0.3 mm of it kept under the tip)
+    # thicker where that screw's tip would leave its load face (0.3 mm of it kept under the tip).
+    # Their heads clamp the spacer's foot on the cup's hub: the foot is in their grip.
     hub_insert = INSERT[screw.name]
-    hub_grip = cup.hub_thickness + (0.0 - z_load_top)
+    hub_grip = kit.foot + cup.hub_thickness + (0.0 - z_load_top)
     hub_len = next((L_ for L_ in SCREW_LENGTHS if L_ >= hub_grip + HUB_ENGAGE * screw.diameter - 1e-9), None)
     if hub_len is None:
         raise GeometryError(f"printing.screw: no stock {screw.name} length reaches {HUB_ENGAGE:g} d into the output "
@@ -429,13 +430,14 @@ def kit_screws(model, screw, cup, b, plate, plate_z, z_cs_top, W, n_cs, insert, 
     out.append(ScrewSpec(f"socket head cap screw {screw.name} x {pick(grip, lo, hi, 'circular spline stack')}",
                          n_cs, screw.name, pick(grip, lo, hi, ""), grip, (lo, hi),
                          "motor mount and circular spline onto the housing's inserts"))
-    # cup hub to output hub: hub + journal, into the load disc's inserts (their top is the disc's top):
-    # at least HUB_ENGAGE d in the insert, the tip 0.3 mm inside the load face (housing_kit sized the disc)
-    grip = cup.hub_thickness + (0.0 - z_load_top)
+    # cup hub to output hub: the spacer's foot + hub + journal, into the load disc's inserts (their top
+    # is the disc's top): at least HUB_ENGAGE d in the insert, the tip 0.3 mm inside the load face
+    # (housing_kit sized the disc)
+    grip = model.kit.foot + cup.hub_thickness + (0.0 - z_load_top)
     lo, hi = HUB_ENGAGE * screw.diameter, load_thickness - 0.3
     out.append(ScrewSpec(f"socket head cap screw {screw.name} x {pick(grip, lo, hi, 'hub stack')}", cup.bolts[0],
                          screw.name, pick(grip, lo, hi, ""), grip, (lo, hi),
-                         "flexspline hub onto the output hub, heads inside the cup, into the load disc's inserts"))
+                         "flexspline hub onto the output hub, heads on the spacer's foot inside the cup, into the load disc's inserts"))
     if model.wave_parts.input.kind != "hex":
         # the heads in `spot` deep counterbores: the thread reaches the motor's holes' depth less MOTOR_TIP
         # (4.0 of 4.5 mm, 1.33 d: the motor's limit), never onto the hole's end (0.3 mm)

@@ -70,8 +70,13 @@ def cup_dims(gs: GearSet) -> CupDims:
                    (6, hole, circle), taper)
 
 
-#: The floor that closes the spacer's bore above a solid spigot [mm]: five 0.2 mm layers.
-SPACER_FLOOR = 1.0
+#: The spacer's foot under the cup's hub bolts' heads [mm]: fifteen 0.2 mm layers, stiff enough to
+#: spread a head's clamp over the hub; the hub bolts are one stock length longer for it
+#: (generator.kit.housing.kit_screws adds it to their grip).
+SPACER_FOOT = 3.0
+#: The foot's rim outside the heads [mm], and its edge inside the cup hub's edge (the hub's
+#: fillet into the diaphragm starts there).
+FOOT_RIM = 1.5
 
 
 @dataclass(frozen=True)
@@ -79,16 +84,18 @@ class KitDims:
     """The spacer between the cup's hub and the wave generator [mm] (the rest of the printed kit
     is generator.kit.housing's HousingKit).
 
-    spacer : outside and inside diameter, length (from the cup's hub up to the wave generator), and
-             the spigot below its foot into the cup hub's centre bore (diameter, length)
+    spacer : the tube's outside and inside diameter and its length (from the cup's hub up to the
+             wave generator, the foot included); the foot it stands on (diameter, thickness),
+             clamped on the hub by the hub bolts' heads through its holes (count, hole, circle:
+             the cup's own, kit_fits.scad's kit_hub_bolt_count and kit_hub_bolt_circle)
     """
 
     spacer_outside: float
     spacer_inside: float
     spacer_length: float
-    spigot: float = 0.0
-    spigot_length: float = 0.0
-    floor: float = 0.0               # > 0: a solid spigot, the bore closed this far above the foot (see kit_dims)
+    foot_outside: float = 0.0
+    foot: float = 0.0
+    foot_holes: tuple = (0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -163,14 +170,15 @@ def mounting_holes(root_radius: float, rim: float, hole: float | None = None, wa
 
 
 def kit_dims(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts, spacer_length: float) -> KitDims:
-    """The spacer's sizes: a tube standing on the cup's hub inside the bolt heads, as wide as
-    they allow (at most 14 mm), holding the wave generator in the tooth ring's plane; a spigot
-    under its foot in the cup hub's centre bore (bore - printing.journal_fit, the printed peg's
-    fit, tuned by the bearing coupon), as deep as the hub less a 0.5 mm gap over the output hub,
-    locates it on the hub (not on the motor shaft's end) and holds it there, standing or turned
-    over (a push fit carrying its own weight only: the wave generator never rests on it while the
-    clamp holds, and the crank's rests on its top). Where a hollow spigot would keep less than two
-    nozzle widths round the input hole, it is solid, under a floor of SPACER_FLOOR (``floor``).
+    """The spacer's sizes: a tube inside the hub bolts' heads, as wide as they allow (at most
+    14 mm), holding the wave generator in the tooth ring's plane, on a foot clamped on the cup's
+    hub under those heads (issue 17 item 3: held on a surface both ways in any orientation, centred
+    by the bolts through its holes, not by the motor shaft's end).
+
+    The foot is SPACER_FOOT thick and reaches FOOT_RIM outside the heads (circle + head + 2 FOOT_RIM
+    across) or to the hub's edge less FOOT_RIM, whichever is smaller; its holes are the cup hub's
+    (cup.bolts). It prints on the bed, the tube up: no overhang. build.Kit.check_spacer refuses a
+    hub too small for the heads on the foot.
     """
     p = gs.printing
     screw = SCREWS[p["screw"]]
@@ -179,13 +187,8 @@ def kit_dims(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts, spacer_length: f
     outside = round(min(14.0, room), 2)
     if outside - inside < 4 * p["nozzle"]:
         outside = round(inside + 4 * p["nozzle"], 2)
-    spigot = round(min(cup.bore - p["journal_fit"], outside - 2 * p["nozzle"]), 3)
-    # A small cup's bore (0.1 D: 4 mm at D = 40) leaves no wall for a hollow spigot round the input
-    # hole: the spigot is then solid and the bore stops SPACER_FLOOR above the foot. The shaft ends
-    # near the wave generator (it enters the spacer by its running gap and the clamp's reach, the
-    # demo's 1.5 mm), far above that floor; turned over as it prints, the floor bridges the bore.
-    floor = SPACER_FLOOR if spigot - inside < 2 * p["nozzle"] - 1e-9 else 0.0
-    return KitDims(outside, inside, round(spacer_length, 3), spigot, round(cup.hub_thickness - 0.5, 3), floor)
+    foot_outside = round(min(cup.bolts[2] + screw.head_diameter + 2 * FOOT_RIM, cup.hub_diameter - 2 * FOOT_RIM), 2)
+    return KitDims(outside, inside, round(spacer_length, 3), foot_outside, SPACER_FOOT, tuple(cup.bolts))
 
 
 def part_placements(gs: GearSet, cup: CupDims, wp: WaveGeneratorParts) -> tuple[dict, float]:

@@ -136,10 +136,11 @@ SWAPPED = ("wave_generator", "spacer")
 
 #: ... and the guide's step for it, after the others: the motor mount with the motor and the wave
 #: generator comes off (the reverse of "wave generator on the motor" and "motor mount"), the wave
-#: generator is pulled off the shaft and its spacer lifted out of the cup; another listed type's
-#: wave generator (its bearings on it) and spacer go in, and the mount goes back on.
-SWAP_STEP = GuideStep(110, "swap the wave generator", ("spacer", "wave_generator", "bearings"),
-                      ("spacer", "wave_generator", "bearings"), alone=False, cut=True)
+#: generator is pulled off the shaft, the hub screws are undone and its spacer lifted off the cup's
+#: hub (the cup stays in mesh, on the output hub); another listed type's spacer goes on under the
+#: same screws, its wave generator (its bearings on it) on the shaft, and the mount goes back on.
+SWAP_STEP = GuideStep(110, "swap the wave generator", ("spacer", "hub_screws", "wave_generator", "bearings"),
+                      ("spacer", "hub_screws", "wave_generator", "bearings"), alone=False, cut=True)
 
 
 def swapped_name(part: str, kind: str) -> str:

@@ -93,8 +93,7 @@ register(
                             "the flexible cup with the outer teeth; print upright, 3 or more perimeters so the "
                             "wall under the teeth is solid")],
          bom_order=10,
-         guide=(GuideStep(50, "flexspline", ("flexspline", "hub_screws"), ("flexspline", "hub_screws"), alone=False,
-                          cut=True),),
+         guide=(GuideStep(50, "flexspline", ("flexspline",), ("flexspline",), alone=False, cut=True),),
          coupons=("coupon_teeth", "coupon_flex", "coupon_screw"), machined=True),
     Part(name="circular_spline", kind=Kind.PRINTED, order=20, template="circular_spline.scad.j2",
          library=("circular_spline.scad",), material=petg, orientation="flat", supports="none",
@@ -121,20 +120,21 @@ register(
              m.wave_parts.hardware.print_use)]),
          bom_order=30, guide=(), coupons=("coupon_bore", "coupon_bearing"), machined=False),
     Part(name="spacer", kind=Kind.PRINTED, order=40, template="spacer.scad.j2",
-         library=("wave_generator.scad",), material=petg, orientation="upright, turned over: its top on the bed, "
-         "the spigot up", supports="none",
-         print_size=lambda m: (m.kit.spacer_outside, m.kit.spacer_outside, m.kit.spacer_length + m.kit.spigot_length),
+         library=("wave_generator.scad",), material=petg, orientation="upright, its foot on the bed", supports="none",
+         print_size=lambda m: (m.kit.foot_outside, m.kit.foot_outside, m.kit.spacer_length),
          mesh=True, profile_2d=False,
          placement=lambda m, ph: [("spacer", "spacer", part_file("spacer"),
                                    with_output(m, ph) @ m.placements["spacer"].matrix(), True)],
          bom=lambda m: by_type_rows(m, lambda m, t: [row(
              "print", "spacer", 1, f"{swapped_name('spacer', t) if t else 'spacer'}.stl, {RIGID}",
-             "holds the hand crank's wave generator in the tooth ring's plane; under a clamped one it "
-                            "stops 0.5 mm short and only catches it should the set screw slip; its spigot centres it "
-                            "in the cup hub's bore (a clearance fit), and with the drive standing motor down it "
-                            "drops those 0.5 mm onto the turning wave generator (grease its ends); print upright, "
-                            "top down")]),
+             ("holds the hand crank's wave generator in the tooth ring's plane" if m.wave_parts.input.kind == "hex" else
+              "stops 0.5 mm short of the clamped wave generator and only catches it should the set screw slip") +
+             f"; its {m.kit.foot:g} mm foot is clamped on the cup's hub under the {m.kit.foot_holes[0]} hub bolts' heads, "
+             "which go through its holes and centre it: held both ways, standing or turned over; print upright, "
+             "foot down")]),
          bom_order=40,
-         guide=(GuideStep(60, "spacer and grease", ("spacer",), ("spacer",), alone=False, cut=True),),
+         # before the hub bolts: their heads clamp its foot
+         guide=(GuideStep(60, "spacer, hub screws and grease", ("spacer", "hub_screws"), ("spacer", "hub_screws"), alone=False,
+                          cut=True),),
          coupons=(), machined=False),
 )

@@ -97,7 +97,8 @@ def fasteners(m, ph: float) -> list[Fastener]:
 
     * the circular spline's screws: heads on the motor plate's top, 360 i / n from +x, into the
       ledge's inserts (flush with the ledge's top; tapped: formed in the ledge's pilot);
-    * the cup's hub bolts: heads on the cup's hub inside the cup, 360 i / n, through the output
+    * the cup's hub bolts: heads on the spacer's foot on the cup's hub inside the cup, 360 i / n,
+      through the foot, the hub and the output
       hub into its heat-set inserts, each pressed in from the load face up to its hole's ceiling
       (the disc's top), which the screw pulls it against; turning with the output;
     * the NEMA 17's screws: heads in the motor plate's counterbores (HousingKit.motor_spot), on the
@@ -146,10 +147,11 @@ def fasteners(m, ph: float) -> list[Fastener]:
         out.append(Fastener(f"hub_insert_{i + 1}", f"heat-set insert {size}", f"insert_{size}",
                             out_turn @ _polar(0.5 * circle, a, ins_z), size, "output_hub", "", "",
                             0.0, 0.0, None, "inserts", "inserts"))
-        tip = m.cup.hub_thickness - hb.length          # the insert's thread from its top to the tip, or all of it
+        head_z = m.cup.hub_thickness + m.kit.foot      # on the spacer's foot, which it clamps on the hub
+        tip = head_z - hb.length                       # the insert's thread from its top to the tip, or all of it
         engaged = ceiling - max(ins_z, tip)
         out.append(Fastener(f"hub_screw_{i + 1}", hb.item, f"screw_{size}x{hb.length}",
-                            out_turn @ _polar(0.5 * circle, a, m.cup.hub_thickness), size, "flexspline",
+                            out_turn @ _polar(0.5 * circle, a, head_z), size, "spacer" if m.kit.foot else "flexspline",
                             f"hub_insert_{i + 1}", "insert", d1, round(engaged, 4), SOCKET_KEY[size], "hub_screws",
                             "screws"))
     # the NEMA 17's screws, heads under the plate (where the motor is placed: not with a round shaft)
@@ -501,7 +503,7 @@ def _tool_rows(m):
                        designation=f"gauge {gap:g} mm (a {gap:g} mm drill's shank)", section="tools"))
     cam = m.wave_parts.kind == "cam"
     out.append(row("buy", "grease", 1, "PTFE or lithium grease, plastic-safe (no mineral-oil solvent)",
-                   "teeth, the inner wall of the flexspline, both ends of the spacer" +
+                   "teeth, the inner wall of the flexspline, the spacer's top" +
                    (", the cam's rim: it slides in the flexspline" if cam else ""),
                    designation="PTFE grease NLGI 2 (plastic-safe)", section="tools"))
     out.append(row("buy", "caliper", 1, "0-150 mm, 0.01 mm reading",
