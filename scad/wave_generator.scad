@@ -487,7 +487,7 @@ function hd_wave_generator_disk_layers(disk_width, gap=1) =
 //   clamp the flange on the hub, so the spacer is held on the hub both ways
 //   and centred by the bolts, not by a shaft.  Printed as placed, the
 //   flange on the bed.  One polyhedron (the flange's faces with their holes
-//   one face polygon each, _hd_face()): no 3D boolean.
+//   one face polygon each, bridged radially, _hd_keyhole()): no 3D boolean.
 // Arguments:
 //   outside = outside diameter of the tube [mm], > inside.
 //   inside = inside diameter [mm], >= 0 (0: a solid rod; > 0 with a foot).
@@ -542,11 +542,19 @@ module hd_wave_generator_spacer(outside, inside, length, chamfer=0, foot=undef, 
                  _hd_circle_pts(holes[1] / 2, hn, holes[2] / 2 * [cos(a), sin(a)], a)];
         rings = concat(_hd_revolve_rings(profile, n), [for (h = hl) each [[h, 0], [h, t]]]);
         off = _hd_offsets([for (r = rings) r[0]]);
-        loop = function(r) _hd_ring_loop(rings, off, r);
+        idx = function(r) [for (i = [0:len(rings[r][0]) - 1]) off[r] + i];
+        // The foot's two faces, each one polygon with its holes bridged in (_hd_keyhole): every bolt
+        // hole from its outermost point (its loop's first, at the hole's own angle) out to the edge's
+        // nearest vertex, the bore out to the edge along a ring ray half way between two holes (the
+        // rings share their angles, 180 + 360 k / n): short, radial, apart. Known bridges, so none is
+        // searched for (_hd_face() would take longer than the whole spacer).
+        near = function(a) round(_hd_mod360(a - 180) * n / 360) % n;
+        kb = near(count > 0 ? 180 / count : 0);
+        face = function(edge, bore, h0) _hd_keyhole(idx(edge),
+            concat([[idx(bore), kb, kb]], [for (j = [0:1:count - 1]) [idx(h0 + 2 * j), 0, near(360 * j / count)]]));
         _hd_polyhedron(rings, concat(
             [for (i = [0:np - 1]) if (i != 0 && i != top) each _hd_wall(off[i], off[(i + 1) % np], n)],
-            [_hd_flip(_hd_face(loop(bot), concat([loop(0)], [for (j = [0:1:count - 1]) loop(np + 2 * j)]))),
-             _hd_face(loop(top), concat([loop(top + 1)], [for (j = [0:1:count - 1]) loop(np + 2 * j + 1)]))],
+            [_hd_flip(face(bot, 0, np)), face(top, top + 1, np + 1)],
             [for (j = [0:1:count - 1]) each _hd_wall(off[np + 2 * j], off[np + 2 * j + 1], hn, hole=true)]));
     } else if (chamfer > 0)
         rotate_extrude(convexity = 2)
