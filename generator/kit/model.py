@@ -70,10 +70,12 @@ def cup_dims(gs: GearSet) -> CupDims:
                    (6, hole, circle), taper)
 
 
-#: The spacer's foot under the cup's hub bolts' heads [mm]: fifteen 0.2 mm layers, stiff enough to
+#: The spacer's foot under the cup's hub bolts' heads [mm]: sixteen 0.2 mm layers, stiff enough to
 #: spread a head's clamp over the hub; the hub bolts are one stock length longer for it
-#: (generator.kit.housing.kit_screws adds it to their grip).
-SPACER_FOOT = 3.0
+#: (generator.kit.housing.kit_screws adds it to their grip). For the demo's M3 x 40 it leaves their
+#: tips 0.5 mm inside the output hub's load face, 0.2 mm more than the 0.3 mm the rule keeps, so a
+#: foot printed a layer thin or thick still keeps the rule and the 1.5 d in the inserts.
+SPACER_FOOT = 3.2
 #: The foot's rim outside the heads [mm], and its edge inside the cup hub's edge (the hub's
 #: fillet into the diaphragm starts there).
 FOOT_RIM = 1.5
