@@ -296,6 +296,17 @@ SMALL = ['wave_generator.roller_bearing="auto"', 'printing.screw="M2"', "printin
          "flexspline.teeth=100", "circular_spline.teeth=102", "flexspline.module=0.6"]
 
 
+def test_a_hub_too_small_for_the_heads_on_the_foot_is_refused_in_one_line(capsys):
+    """The same small set with a 0.4 mm nozzle: the M2 heads on the 13.5 mm circle and a nozzle width
+    outside them need 13.5 + 3.8 + 0.8 = 18.1 mm of foot, the 21 mm hub keeps 18 mm (FOOT_RIM inside its
+    edge): one `hdgear: error:` line naming printing.screw, exit 2, nothing written."""
+    from cli_util import run_cli
+    args = [a for s in SMALL if not s.startswith("printing.nozzle") for a in ("--set", s)]
+    code, out, err = run_cli(capsys, "bom", str(DEMO), *args, "--set", "printing.nozzle=0.4", "--format", "csv")
+    assert code == 2 and not out and err.count("\n") == 1, err
+    assert err.startswith("hdgear: error: printing.screw: the spacer's foot") and "needs 18.1 mm" in err and "18 mm" in err
+
+
 @pytest.mark.render
 @pytest.mark.mesh
 @uses("render", "mesh")

@@ -26,7 +26,7 @@ from generator.geometry.tooth_placement import placement_table
 from generator.kit.clamp import RUN_GAP
 from generator.kit.dims import Placement3D, input_bore
 from generator.kit.housing import coupon_dims, housing_kit
-from generator.kit.model import (GearModel, cup_dims, data_check, emitted_space, kit_dims, mounting_holes,
+from generator.kit.model import (FOOT_RIM, GearModel, cup_dims, data_check, emitted_space, kit_dims, mounting_holes,
                                  part_placements, wave_generator_parts)
 from generator.kit.print_size import ORIENTATION, print_sizes
 from generator.kit.parts.base import MEASURING
@@ -126,8 +126,10 @@ class Kit:
         head = SCREWS[self.gs["printing.screw"]].head_diameter
         if not kit.foot_outside >= circle + head + wall - 1e-9:
             raise GeometryError(f"printing.screw: the spacer's foot under the cup's hub bolt heads ({head:g} mm on the "
-                                f"{circle:g} mm circle) needs {circle + head + wall:g} mm, more than the flexspline's "
-                                f"{cup.hub_diameter:g} mm hub keeps; allowed: a smaller printing.screw, or a larger gear")
+                                f"{circle:g} mm circle, a nozzle width outside them) needs {circle + head + wall:g} mm, "
+                                f"more than the {kit.foot_outside:g} mm the flexspline's {cup.hub_diameter:g} mm hub "
+                                f"keeps ({FOOT_RIM:g} mm inside its edge); allowed: a smaller printing.screw or "
+                                f"printing.nozzle, or a larger gear")
 
     def _check_rim(self):
         gs = self.gs
