@@ -519,7 +519,7 @@ def test_bill_of_materials():
     # the housing kit (tests/test_kit.py): the hub screws reach through the output hub's journal
     # into the hub bolts' inserts (among the 23 heat-set inserts: the ledge's, the hub bolts', the load
     # face's and the wave generator's clamp's, which holds its set screw: no nut)
-    assert kinds["socket head cap screw M3 x 35"]["qty"] == 6 and "hex nut M3" not in kinds
+    assert kinds["socket head cap screw M3 x 40"]["qty"] == 6 and "hex nut M3" not in kinds
     assert kinds["heat-set insert M3"]["qty"] == 12 + 6 + 4 + 1
     assert kinds["set screw M3 x 6"]["qty"] == 1
     # the gear set's parts, the kit's 4 parts, the knob, the torque arm and the dial, and 7 fit coupons,

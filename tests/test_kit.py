@@ -148,11 +148,11 @@ def test_screw_lengths_against_the_meshes(kit):
     print(f"\nM3 x {s.length} (circular spline): tip {tip - floor:.2f} mm above the hole's floor, "
           f"{hk.z_ledge - tip:.2f} mm in the ledge (insert {hk.insert[1]} mm)")
     assert floor + 0.5 <= tip and hk.z_ledge - tip >= 0.7 * hk.insert[1]
-    # hub screws: head on the cup's hub, into the inserts whose tops are the insert holes' ceilings,
+    # hub screws: head on the spacer's foot (clamped on the cup's hub), into the inserts whose tops are the insert holes' ceilings,
     # measured on the output hub's mesh (the highest point of the insert hole's wall); tip inside the
     # load face and 1.5 d or more of the insert engaged
     s = screws["flexspline"]
-    hub_top = model.cup.hub_thickness
+    hub_top = model.cup.hub_thickness + model.kit.foot
     load_face = solid(m["output_hub"], Q["output_hub"].matrix()).bounding_box()[2]
     u = np.asarray(m["output_hub"].vertices) + [0, 0, Q["output_hub"].z]
     iw = u[np.abs(np.hypot(u[:, 0] - 0.5 * hk.hub_bolts[2], u[:, 1]) - 0.5 * hk.hub_insert[0]) < 0.01]

@@ -38,11 +38,11 @@ EXPECTED = {*(scad_file(p) for p in scad_parts() if p != "crank"),   # the demo'
             *(f"lib/{f}" for f in library_files()), "bom.csv", "bom.json", "bom.md",
             # the bought parts' models for `hdgear placements`: the output bearings, the rollers, the motor and its two
             # shafts, the mounting screws, the rollers' screws and washers; every other fastener: the circular
-            # spline's and the torque arm's (M3 x 30), the cup's hub bolts (M3 x 35), the motor's (M3 x 8), the
+            # spline's and the torque arm's (M3 x 30), the cup's hub bolts through the spacer's foot (M3 x 40), the motor's (M3 x 8), the
             # inserts, the clamp's insert and its set screw
             *(f"hardware/{f}.stl" for f in ("bearing_6806", "bearing_608", "nema17", "nema17_shaft", "nema17_rear_shaft",
                                             "screw_M4x16", "screw_M3x6", "washer_3.2x9x0.8", "screw_M3x30",
-                                            "screw_M3x8", "screw_M3x35", "insert_M3", "clamp_insert_M3",
+                                            "screw_M3x8", "screw_M3x40", "insert_M3", "clamp_insert_M3",
                                             "set_screw_M3x6"))}
 #: A change that rewrites most files (the data, every part that shows the width, ...).
 CHANGE = ["flexspline.width=12"]
@@ -582,15 +582,15 @@ def test_make_applies_a_customizer_parameter_set(tmp_path):
     r = make(str(stl))
     assert r.returncode == 0, r.stderr
     default = float(next(ln for ln in (out / scad_file("spacer")).read_text().splitlines()
-                         if ln.startswith("outside = ")).split("=")[1].split(";")[0])
+                         if ln.startswith("foot_outside = ")).split("=")[1].split(";")[0])
     assert trimesh.load(stl).extents[0] == pytest.approx(default, abs=0.02)
-    # the file OpenSCAD 2021.01's Customizer saves beside spacer.scad (the outside diameter is free;
-    # the length is held by an assert to what the cup and the wave generator need)
+    # the file OpenSCAD 2021.01's Customizer saves beside spacer.scad (the foot's outside diameter is free
+    # within its slider; the length is held by an assert to what the cup and the wave generator need)
     (out / part_file("spacer", "json")).write_text(json.dumps(
-        {"parameterSets": {"wide spacer": {"outside": "12"}}, "fileFormatVersion": "1"}, indent=4))
+        {"parameterSets": {"wide spacer": {"foot_outside": "33"}}, "fileFormatVersion": "1"}, indent=4))
     r = make("PARAMS=wide spacer", str(stl))
     assert r.returncode == 0, r.stderr
-    assert default != 12 and trimesh.load(stl).extents[0] == pytest.approx(12, abs=0.02)
+    assert default != 33 and trimesh.load(stl).extents[0] == pytest.approx(33, abs=0.02)
     assert "spacer.stl" not in make("PARAMS=wide spacer", str(stl)).stdout       # up to date
     r = make("PARAMS=wde", str(stl))                                             # a typo: one line
     assert r.returncode != 0 and len(r.stderr.strip().splitlines()) == 1
