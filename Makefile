@@ -213,7 +213,8 @@ plates: $(OUT)/plates/plates.json
 	@$(MAKE) --no-print-directory summary CONFIG=$(call sq,$(CONFIG)) OUT=$(call sq,$(OUT)) SET=$(call sq,$(SET))
 	@echo "hdgear: $$(ls $(OUT)/plates/plate_*.3mf | wc -l) plates, each a PrusaSlicer project: $(OUT)/plates/; summary: $(OUT)/print_summary.md"
 $(OUT)/plates/plates.json: $(STLS) profiles/rigid.ini profiles/flexspline.ini $(VENV)/.installed
-	$(PY) -m generator.outputs.plates $(call sq,$(CONFIG)) $(call sq,$(OUT)) $(SET_ARGS) >/dev/null
+	$(HDGEAR) plates $(call sq,$(CONFIG)) --out $(call sq,$(OUT)) $(SET_ARGS) >/dev/null
+	@touch $@
 plates-gcode: plates | test-tools
 	@for p in $(OUT)/plates/plate_*.3mf; do g=$(OUT)/gcode/$$(basename "$$p" .3mf).gcode; \
 	  [ "$$g" -nt "$$p" ] || scripts/slice.sh "$$p" "$$g" || exit 1; done
@@ -305,7 +306,8 @@ $(VENV)/.installed-step: $(STEP_REQ) constraints.txt | $(VENV)/.installed
 step: $(OUT)/step/assembly.step
 	@echo "hdgear: STEP files (flexspline, circular spline, assembly): $(OUT)/step/"
 $(OUT)/step/assembly.step: $(OUT)/.stamp $(VENV)/.installed-step
-	$(PY) -m generator.outputs.step $(call sq,$(CONFIG)) $(call sq,$(OUT)) $(SET_ARGS) >/dev/null
+	$(HDGEAR) step $(call sq,$(CONFIG)) --out $(call sq,$(OUT)) $(SET_ARGS) >/dev/null
+	@touch $@
 test-step: $(VENV)/.installed-step | test-tools
 	$(PY) -m pytest $(PYTEST_JOBS) -m step
 

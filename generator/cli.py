@@ -222,6 +222,56 @@ def cmd_bundle(args) -> int:
     return 0
 
 
+#: The CAD kernel's modules `hdgear step` needs (requirements-step.txt, `make step-kernel`).
+STEP_KERNEL = ("build123d", "OCP")
+
+
+def _step_kernel_missing() -> str | None:
+    """The first of the CAD kernel's modules that is not installed, or None (before any slow work)."""
+    import importlib.util
+    for name in STEP_KERNEL:
+        try:
+            if importlib.util.find_spec(name) is None:
+                return name
+        except (ImportError, ValueError):
+            return name
+    return None
+
+
+def cmd_step(args) -> int:
+    out = _check_out_dir(args.out)
+    gs = _load(args)          # the user's fields first, kernel or not
+    missing = _step_kernel_missing()
+    if missing:
+        raise UserError(f"step: the CAD kernel is not installed ({missing} is missing); install it with "
+                        f"`make step-kernel` (requirements-step.txt into .venv/, about a minute and 1.2 GB)")
+    from generator.kit.build import build_model
+    from generator.outputs.step import write
+    paths, st = write(build_model(gs), out, force=args.force)
+    for f in paths:
+        print(f)
+    for name, dev in st.fits.items():
+        print(f"hdgear: {name}: flank B-spline within {dev * 1e3:.4f} um of the exact flank (sampled between "
+              f"the interpolation points)", file=sys.stderr)
+    return 0
+
+
+def cmd_plates(args) -> int:
+    out = _check_out_dir(args.out)
+    if not out.is_dir():
+        raise UserError(f"--out: {args.out!r} is not a folder; give the output folder of `hdgear scad` whose "
+                        f"parts are rendered (make stl OUT=...), e.g. --out out/demo")
+    gs = _load(args)
+    if not gs.printed:
+        raise UserError("gear_set.manufacture: plates are the printed kit's, and a machined gear set "
+                        "(manufacture = \"machined\") has none; allowed: \"printed\"")
+    from generator.kit.build import build_model
+    from generator.outputs.plates import write_plates
+    for f in write_plates(build_model(gs), out, force=args.force):
+        print(f)
+    return 0
+
+
 def cmd_bom(args) -> int:
     gs = _load(args)
     if not gs.printed:
@@ -649,6 +699,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--part", action="append", metavar="NAME",
                    help="only this part (again for more); default: every part in FOLDER/parts.mk")
     p.set_defaults(func=cmd_bundle)
+
+    p = sub.add_parser("step", help="STEP files of the gears from a CAD kernel (build123d), for CAD and CAM "
+                       "(needs `make step-kernel`)")
+    _common(p)
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="output folder: new, empty, or one hdgear wrote; the files go to DIR/step/")
+    p.add_argument("--force", action="store_true",
+                   help="regenerate STEP files edited by hand too (each edited version kept as NAME.edited.step)")
+    p.set_defaults(func=cmd_step)
+
+    p = sub.add_parser("plates", help="the printable parts on as few plates as fit, a PrusaSlicer project each")
+    _common(p)
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="the output folder of `hdgear scad` with its parts rendered (make stl); "
+                        "the projects go to DIR/plates/")
+    p.add_argument("--force", action="store_true",
+                   help="regenerate plates edited by hand too (each edited version kept as NAME.edited.3mf)")
+    p.set_defaults(func=cmd_plates)
 
     p = sub.add_parser("bom", help="bill of materials of the printed kit: parts to print, hardware to buy")
     _common(p)

@@ -19,9 +19,11 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import os
 import re
 import shutil
 import subprocess
+import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
@@ -31,6 +33,7 @@ import pytest
 
 from generator.config.reader import load_config
 from generator.foundation import layout
+from generator.foundation.fileio import OutputFolder
 from generator.kit.build import build_model
 from generator.kit.print_size import print_sizes
 from generator.outputs import plates as P
@@ -111,13 +114,62 @@ def _box_stl(path: Path, size) -> None:
     path.write_bytes(b"\0" * 80 + np.uint32(len(faces)).tobytes() + rec.tobytes())
 
 
+def _box_folder(model, out: Path) -> Path:
+    """An output folder as hdgear leaves it (its manifest: `hdgear scad`'s README stands in for the
+    part files) whose STLs, as `make stl` renders them beside it, are boxes of the parts' print sizes."""
+    with OutputFolder(out, owner="scad") as folder:
+        folder.put("README.txt", "boxes for the plates' tests\n")
+        folder.commit()
+    for stem, size in print_sizes(model).items():
+        _box_stl(out / layout.part_file(stem, "stl"), size)
+    return out
+
+
 @pytest.fixture
 def boxes(model, tmp_path):
     """An output folder whose STLs are boxes of the parts' print sizes; its plates written."""
-    for stem, size in print_sizes(model).items():
-        _box_stl(tmp_path / layout.part_file(stem, "stl"), size)
-    written = P.write_plates(model, tmp_path)
-    return tmp_path, written
+    out = _box_folder(model, tmp_path / "out")
+    written = P.write_plates(model, out)
+    return out, written
+
+
+def _hdgear(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "generator.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=300)
+
+
+def _tree(out: Path) -> dict:
+    return {str(f.relative_to(out)): f.read_bytes() for f in sorted(out.rglob("*")) if f.is_file()}
+
+
+def test_hdgear_plates_refuses_in_one_line_and_leaves_the_folder(tmp_path):
+    """`hdgear plates`: a bad field, no folder, a folder without the STLs and a file hdgear did not
+    write where a plate goes are each one line, exit 2, the folder as it was."""
+    demo = str(ROOT / "examples" / "demo.toml")
+    model = build_model(load_config(ROOT / "examples" / "demo.toml"))
+    out = _box_folder(model, tmp_path / "out")
+    (out / layout.PLATES_DIR).mkdir()
+    (out / layout.plate_file(2)).write_bytes(b"the user's own plate")
+    before = _tree(out)
+    cases = [(["plates", demo, "--out", str(out), "--set", "printing.build_x=-1"], "printing.build_x: "),
+             (["plates", demo, "--out", str(tmp_path / "none")], "--out: "),
+             (["plates", demo, "--out", str(tmp_path)], "not rendered yet"),
+             (["plates", demo, "--out", str(out)], "hdgear did not write this file")]
+    for argv, says in cases:
+        p = _hdgear(*argv)
+        assert p.returncode == 2 and p.stderr.startswith("hdgear: error: ") and says in p.stderr, (argv, p.stderr)
+        assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
+        assert _tree(out) == before
+    (out / layout.plate_file(2)).unlink()
+    p = _hdgear("plates", demo, "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    index = json.loads((out / layout.PLATES_INDEX).read_text())
+    assert p.stdout.split() == [str(out / pl["file"]) for pl in index["plates"]] + [str(out / layout.PLATES_INDEX)]
+    # Its plates are the module's (the same bytes), and a plate of an earlier arrangement goes.
+    again = tmp_path / "again"
+    P.write_plates(model, _box_folder(model, again))
+    assert {k: v for k, v in _tree(out).items() if k.startswith("plates/")} == \
+        {k: v for k, v in _tree(again).items() if k.startswith("plates/")}
 
 
 def _read(path: Path) -> dict:
@@ -223,9 +275,7 @@ def test_prusaslicer_loads_every_plate(tmp_path):
     names, their places on the bed and the flexspline's own settings are the ones written. (The parts
     as boxes of their print sizes: the loader reads no more of a mesh than its triangles.)"""
     model = build_model(load_config(ROOT / "examples" / "demo.toml"))
-    out = tmp_path / "out"
-    for stem, size in print_sizes(model).items():
-        _box_stl(out / layout.part_file(stem, "stl"), size)
+    out = _box_folder(model, tmp_path / "out")
     P.write_plates(model, out)
     index = json.loads((out / layout.PLATES_INDEX).read_text())
     for n, plate in enumerate(index["plates"], 1):

@@ -26,13 +26,13 @@ mesh object per part copy, one build item each with its place on the bed),
 ``profiles/rigid.ini``, the material's filament type and density, the part profile where it is
 the plate's) and ``Metadata/Slic3r_PE_model.config`` (each object's name and its own settings).
 
-    python -m generator.outputs.plates CONFIG OUT_DIR [--set K=V ...]   # writes OUT_DIR/plates/
+    hdgear plates CONFIG --out OUT_DIR [--set K=V ...]   # writes OUT_DIR/plates/ (make plates)
 """
 
 from __future__ import annotations
 
+import io
 import json
-import sys
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -40,11 +40,9 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from generator.config.reader import load_config
 from generator.foundation import layout
 from generator.foundation.errors import HdgearError
-from generator.foundation.fileio import write_atomic
-from generator.kit.build import build_model
+from generator.foundation.fileio import OutputFolder, write_atomic
 from generator.kit.parts import Kind, part, parts_for, record_name
 from generator.outputs.bom import bom
 from generator.outputs.print_mass import DENSITY, format_seconds, gcode_stats, print_seconds, stl_volume
@@ -271,8 +269,13 @@ def _fmt(v: float) -> str:
 
 
 def write_project(plate: Plate, meshes: dict[str, tuple[np.ndarray, np.ndarray]], path: Path, title: str) -> None:
-    """Plate ``plate`` as a PrusaSlicer project 3MF at ``path`` (module docstring); ``meshes[part]`` is
-    the part's mesh as it lies in its file (print orientation)."""
+    """Plate ``plate`` as a PrusaSlicer project 3MF at ``path`` (:func:`project_bytes`, written atomically)."""
+    write_atomic(path, project_bytes(plate, meshes, title))
+
+
+def project_bytes(plate: Plate, meshes: dict[str, tuple[np.ndarray, np.ndarray]], title: str) -> bytes:
+    """Plate ``plate`` as a PrusaSlicer project 3MF (module docstring); ``meshes[part]`` is the part's
+    mesh as it lies in its file (print orientation)."""
     model = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<model unit="millimeter" xml:lang="en-US" xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"'
              ' xmlns:slic3rpe="http://schemas.slic3r.org/3mf/2017/06">',
@@ -319,16 +322,15 @@ def write_project(plate: Plate, meshes: dict[str, tuple[np.ndarray, np.ndarray]]
             ' <Relationship Target="/3D/3dmodel.model" Id="rel-1" '
             'Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/>\n'
             '</Relationships>\n')
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
         # A fixed date: the same plate gives the same bytes (make rebuilds nothing that did not change).
         for name, text in (("[Content_Types].xml", content_types), ("_rels/.rels", rels),
                            ("3D/3dmodel.model", "\n".join(model) + "\n"),
                            ("Metadata/Slic3r_PE.config", config),
                            ("Metadata/Slic3r_PE_model.config", "\n".join(objects) + "\n")):
             z.writestr(zipfile.ZipInfo(name, (2020, 1, 1, 0, 0, 0)), text, zipfile.ZIP_DEFLATED)
-    tmp.replace(path)
+    return buf.getvalue()
 
 
 def _xml(text: str) -> str:
@@ -347,20 +349,22 @@ def footprints(out_dir: Path, stems) -> tuple[dict, dict]:
     return meshes, sizes
 
 
-def write_plates(model, out_dir: str | Path) -> list[Path]:
+def write_plates(model, out_dir: str | Path, force: bool = False) -> list[Path]:
     """Arrange the printable parts of ``model`` and write ``plates/plate_N.3mf`` and ``plates/plates.json``
-    (what is on each plate, for the print summary) into the output folder; the files written."""
+    (what is on each plate, for the print summary) into the output folder; the files written.
+
+    All or nothing, through the folder's manifest (owner "plates"): a file hdgear did not write is
+    never overwritten, a plate edited by hand is kept (``force``: regenerated, the edit kept beside
+    it), and a plate of an earlier arrangement that is no longer one goes (make would slice it again).
+    """
     out_dir = Path(out_dir)
     gs = model.gear_set
     stems = [Path(r["file"]).stem for r in print_rows(model)]
     meshes, sizes = footprints(out_dir, stems)
     objects, off = items(model, sizes)
     plates = arrange(objects, (gs["printing.build_x"], gs["printing.build_y"]))
-    written = []
-    for n, plate in enumerate(plates, 1):
-        path = out_dir / layout.plate_file(n)
-        write_project(plate, meshes, path, f"{gs.name}: plate {n} of {len(plates)}")
-        written.append(path)
+    files = {layout.plate_file(n): project_bytes(plate, meshes, f"{gs.name}: plate {n} of {len(plates)}")
+             for n, plate in enumerate(plates, 1)}
     index = {"bed": [gs["printing.build_x"], gs["printing.build_y"]], "gap": GAP, "margin": MARGIN,
              "left_off": off,
              "plates": [{"file": layout.plate_file(n), "material": p.material, "settings": p.settings,
@@ -368,13 +372,12 @@ def write_plates(model, out_dir: str | Path) -> list[Path]:
                                       "turned": q.turned, "size": [round(v, 4) for v in q.item.size],
                                       "settings": q.item.object_settings} for q in p.placed]}
                         for n, p in enumerate(plates, 1)]}
-    index_path = out_dir / layout.PLATES_INDEX
-    write_atomic(index_path, json.dumps(index, indent=1) + "\n")
-    # A plate of an earlier arrangement that is no longer one goes (make would slice it again).
-    for old in (out_dir / layout.PLATES_DIR).glob("plate_*.3mf"):
-        if old not in written:
-            old.unlink()
-    return written + [index_path]
+    files[layout.PLATES_INDEX] = json.dumps(index, indent=1) + "\n"
+    with OutputFolder(out_dir, owner="plates", force=force) as folder:
+        for rel, data in files.items():
+            folder.put(rel, data)
+        folder.commit()
+    return [out_dir / rel for rel in files]
 
 
 def summary_lines(out_dir: str | Path) -> list[str]:
@@ -420,19 +423,3 @@ def summary_lines(out_dir: str | Path) -> list[str]:
     lines.append(f"| **all plates** | | | {total_solid:.0f} | {'-' if not n_sliced else f'{total_g:.0f}{done}'} | "
                  f"{'-' if not n_sliced else format_seconds(seconds) + done} |")
     return lines + ["", "## Parts", ""]
-
-
-def main(argv: list[str]) -> int:
-    config, out, *rest = argv
-    sets = [v for flag, v in zip(rest[::2], rest[1::2]) if flag == "--set"]
-    try:
-        for f in write_plates(build_model(load_config(config, sets)), out):
-            print(f)
-    except HdgearError as e:
-        print(f"hdgear: error: {e}", file=sys.stderr)
-        return 2
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))

@@ -1,6 +1,6 @@
 """STEP files of the gears, from a CAD kernel (build123d on OpenCASCADE), for CAD and CAM.
 
-``make step`` (``python -m generator.outputs.step CONFIG OUT``) writes ``OUT/step/``:
+``hdgear step CONFIG --out OUT`` (``make step``) writes ``OUT/step/``:
 
 * ``flexspline.step``: the flexspline cup with its teeth as machined (undeformed), the shape of
   ``print/flexspline.scad`` (scad/flexspline.scad's ``hd_flexspline_cup``) with exact surfaces;
@@ -30,9 +30,7 @@ is a true solid of the same shape.
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 import tempfile
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -44,13 +42,10 @@ from OCP.BRep import BRep_Tool
 from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve
 from OCP.gp import gp_Pnt
 
-from generator.config.reader import load_config
 from generator.design.gear_design import design_of
-from generator.foundation.errors import HdgearError
 from generator.foundation.fileio import OutputFolder
 from generator.geometry.curve import TWO_PI
 from generator.geometry.tooth_placement import place_teeth
-from generator.kit.build import build_model
 from generator.kit.model import GearModel
 
 #: The STEP files' folder in the output folder.
@@ -414,40 +409,22 @@ def step_shapes(model: GearModel) -> StepSet:
                    {"flexspline": tooth.fit.deviation, "circular_spline": cs_fit.deviation})
 
 
+#: The files :func:`write` writes, in the output folder.
+STEP_FILES = ("flexspline.step", "circular_spline.step", "assembly.step")
+
+
 def write(model: GearModel, out_dir: str | Path, force: bool = False) -> tuple[list[Path], StepSet]:
     """Write ``step/*.step`` into the output folder, all or nothing (its manifest, owner "step");
-    return the paths and the shapes with their fits."""
+    return the paths and the shapes with their fits. A file in the way that hdgear did not write
+    stops it before the kernel starts (a minute for the demo); a kernel failure leaves the folder
+    as it was."""
     out = Path(out_dir)
-    st = step_shapes(model)          # every shape first: a kernel failure leaves the folder as it was
-    with tempfile.TemporaryDirectory(prefix="hdgear-step-") as tmp:
-        files = {f"{STEP_DIR}/{name}": step_bytes(shape, Path(tmp) / name) for name, shape in st.shapes.items()}
     with OutputFolder(out, owner="step", force=force) as folder:
+        folder.check(f"{STEP_DIR}/{name}" for name in STEP_FILES)
+        st = step_shapes(model)
+        with tempfile.TemporaryDirectory(prefix="hdgear-step-") as tmp:
+            files = {f"{STEP_DIR}/{name}": step_bytes(shape, Path(tmp) / name) for name, shape in st.shapes.items()}
         for rel, data in files.items():
             folder.put(rel, data)
         folder.commit()
     return [out / rel for rel in files], st
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="hdgear step", description="STEP files of the gears (build123d / OpenCASCADE)")
-    p.add_argument("config")
-    p.add_argument("out")
-    p.add_argument("--set", action="append", default=[])
-    a = p.parse_args(argv)
-    try:
-        gs = load_config(a.config, a.set)
-        model = build_model(gs)
-        paths, st = write(model, a.out)
-    except HdgearError as e:
-        print(f"hdgear: error: {e}", file=sys.stderr)
-        return 2
-    for f in paths:
-        print(f)
-    for name, dev in st.fits.items():
-        print(f"hdgear: {name}: flank B-spline within {dev * 1e3:.4f} um of the exact flank (sampled between "
-              f"the interpolation points)", file=sys.stderr)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
