@@ -304,7 +304,7 @@ $(VENV)/.installed-step: $(STEP_REQ) constraints.txt | $(VENV)/.installed
 	  { tail -n 15 $(VENV)/pip.log >&2; echo "hdgear: error: pip install of $(STEP_REQ) failed; the whole log is $(VENV)/pip.log" >&2; exit 1; }
 	@touch $@
 step: $(OUT)/step/assembly.step
-	@echo "hdgear: STEP files (flexspline, circular spline, assembly): $(OUT)/step/"
+	@echo "hdgear: STEP files (flexspline, circular spline, assembly, wave generator, output hub): $(OUT)/step/"
 $(OUT)/step/assembly.step: $(OUT)/.stamp $(VENV)/.installed-step
 	$(HDGEAR) step $(call sq,$(CONFIG)) --out $(call sq,$(OUT)) $(SET_ARGS) >/dev/null
 	@touch $@

@@ -47,7 +47,7 @@ def made(request, tmp_path_factory):
     scad_out.emit(model, out)
     _, st = step_out.write(model, out)
     stl = {}
-    for part in ("print/flexspline", "print/circular_spline", "assembled/flexspline_assembled"):
+    for part in ("print/flexspline", "print/circular_spline", "assembled/flexspline_assembled", "print/output_hub"):
         render_cached(out / f"{part}.scad", out / f"{part}.stl")
         stl[part.split("/")[1]] = out / f"{part}.stl"
     read = {name: step_util.named_solids(step_util.occ_read(out / "step" / name)) for name in st.shapes}
@@ -69,7 +69,9 @@ def expected(model):
     roller = {f"roller_{i + 1}": None for i in range(len(model.wave_parts.centers))}
     return {"flexspline.step": {"flexspline": "flexspline"},
             "circular_spline.step": {"circular_spline": "circular_spline"},
-            "assembly.step": {"circular_spline": "circular_spline", "flexspline": "flexspline_assembled", **roller}}
+            "assembly.step": {"circular_spline": "circular_spline", "flexspline": "flexspline_assembled", **roller},
+            "wave_generator.step": roller,
+            "output_hub.step": {"output_hub": "output_hub"}}
 
 
 # --- exact points -----------------------------------------------------------------------------------------
@@ -224,3 +226,57 @@ def test_assembly_parts_overlap_no_more_than_the_stl_assembly(made):
         allowed = stl_overlap if {x, y} == {"circular_spline", "flexspline"} else 0.0
         print(f"overlap {x} / {y}: STEP {common:.4f} mm^3, STL {allowed:.4f} mm^3")
         assert common <= allowed + 1e-3, (x, y, common, allowed)
+
+
+def test_the_files_are_those_step_names_says(made):
+    assert sorted(made["read"]) == sorted(step_out.step_names(made["model"])) == sorted(expected(made["model"]))
+
+
+@uses("step")
+def test_a_cam_wave_generator_is_its_profile_extruded(tmp_path):
+    """wave_generator.step of a cam type (the demo with the elliptical cam): one named valid closed
+    solid in both readers, its volume the shoelace area of the model's cam profile times the face
+    width (numpy, the same points as a polygon) within 0.5 %, every profile point on its faces within
+    1 um."""
+    model = build_model(load_config("examples/demo.toml", ["wave_generator.type=elliptical"]))
+    prof = np.asarray(model.wave_parts.profile, float)
+    width = float(model.gear_set["flexspline.width"])
+    solid, = step_out.wave_generator_solids(model)
+    path = tmp_path / "wave_generator.step"
+    path.write_bytes(step_out.step_bytes(solid, tmp_path / "w.step"))
+    got = step_util.named_solids(step_util.occ_read(path))
+    assert list(got) == ["wave_generator"]
+    s = got["wave_generator"]
+    assert s.is_valid and step_util.closed_shells(s) == [True]
+    x, y = prof.T
+    want = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))) * width
+    pts = np.column_stack([prof, np.full(len(prof), 0.5 * width)])[::7]
+    d_occ = step_util.occ_distance(s.faces(), pts)
+    g = step_util.GmshModel(path)
+    try:
+        tag = g.volumes()["wave_generator"]
+        v_gmsh, d_gmsh = g.volume(tag), g.distance(tag, pts)
+    finally:
+        g.close()
+    print(f"cam: build123d {s.volume:.2f} mm^3, gmsh {v_gmsh:.2f}, polygon {want:.2f} "
+          f"({100 * (s.volume / want - 1):+.4f} %); profile points {d_occ.max() * 1e3:.4f} / {d_gmsh.max() * 1e3:.4f} um")
+    assert s.volume == pytest.approx(want, rel=VOLUME_REL) and v_gmsh == pytest.approx(want, rel=VOLUME_REL)
+    assert d_occ.max() < FLANK_TOL and d_gmsh.max() < FLANK_TOL
+
+
+def _stl_extent(path):
+    b = path.read_bytes()
+    n = int(np.frombuffer(b[80:84], "<u4")[0])
+    v = np.frombuffer(b[84:84 + 50 * n], dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))["v"]
+    v = v.reshape(-1, 3).astype(float)
+    return v.max(0) - v.min(0)
+
+
+@needs_openscad
+def test_the_output_hub_has_its_stls_extent(made):
+    """The same shape as print/output_hub.scad's STL: besides the volume (above), the same extents
+    (the disc's diameter, the height to the journal's top) within 0.01 mm (the STL's polygon
+    vertices lie on the circles)."""
+    bb = made["read"]["output_hub.step"]["output_hub"].bounding_box()
+    got = np.array([bb.max.X - bb.min.X, bb.max.Y - bb.min.Y, bb.max.Z - bb.min.Z])
+    np.testing.assert_allclose(got, _stl_extent(made["stl"]["output_hub"]), atol=0.01)

@@ -23,6 +23,10 @@ tooth, carried by one rigid transform to its root point on the deformed neutral 
 length, turned by lambda: :func:`generator.geometry.tooth_placement.place_teeth`); its inner wall
 a periodic B-spline through the inner wall's points (``GearModel.inner``).
 
+* ``wave_generator.step``: a cam type's cam profile extruded, or the bearings of a roller or disk
+  type (:func:`wave_generator_solids`);
+* ``output_hub.step``: the printed kit's output hub from its record's dimensions (:func:`output_hub_solid`).
+
 Kit parts that are SCAD polyhedra of the printed kit (the roller carrier, the housing, ...) get no
 STEP here: they are built point for point in OpenSCAD, and a STEP is written only for a part that
 is a true solid of the same shape.
@@ -362,7 +366,7 @@ def rollers_solids(model: GearModel) -> list[Solid]:
     out = []
     for i, (x, y) in enumerate(np.asarray(wp.centers, float)):
         s = Solid.make_cylinder(float(wp.radius), h, Plane((float(x), float(y), 0.5 * (width - h))))
-        s.label = f"roller_{i + 1}"
+        s.label = f"{'disk' if wp.kind == 'disks' else 'roller'}_{i + 1}"
         out.append(s)
     return out
 
@@ -373,6 +377,56 @@ def cam_solid(model: GearModel) -> Solid:
     wp = model.wave_parts
     wire = _closed_curve(wp.profile)
     return _one_solid(_prism(wire, float(model.gear_set["flexspline.width"])), "wave_generator")
+
+
+def wave_generator_solids(model: GearModel) -> list[Solid]:
+    """``step/wave_generator.step``: what of the wave generator is a true solid of its shape.
+
+    A cam type: the cam profile (the deformed inner wall moved in by the race gap, ``wp.profile``)
+    as a periodic B-spline through its points, extruded over the face width: the outline to cut or
+    machine a cam from, without the printed part's bore and clamp. A roller or disk type: its
+    bought bearings' outer races at angle 0, as in the assembly. The printed roller carrier and
+    the disks' eccentric hub get none (the README says why)."""
+    wp = model.wave_parts
+    if wp.profile is not None:
+        return [cam_solid(model)]
+    return rollers_solids(model)
+
+
+def output_hub_solid(model: GearModel) -> Solid:
+    """lib/housing.scad's hd_output_hub from the record's dimensions (``GearModel.housing``), with
+    exact circles where the SCAD has polygons: the load disc (diameter load_disc, load_thickness
+    high, its load face at z = 0) and the journal on it (the output bearing's bore less the
+    journal fit, up to the flexspline's hub), less the centre bore, the hub bolts' insert holes
+    (through the disc) and their holes (through the journal) at 360 k / n deg, and the blind load
+    holes (load_depth from the load face, capped by the journal where they lie under it) at
+    180 / n + 360 k / n deg, as output_hub.scad calls it."""
+    hk = model.housing
+    lt = float(hk.load_thickness)
+    zt = lt + float(-hk.z_load - hk.load_thickness)          # output_hub.scad's journal_height on the disc
+    journal = float(hk.journal)
+    nh, hole, hub_circle = hk.hub_bolts
+    nl, load_hole, load_circle = hk.load_bolts
+    capped = load_circle / 2 < journal / 2
+    lz = lt if capped else float(hk.load_depth or lt)
+    body = Solid.make_cylinder(0.5 * float(hk.load_disc), lt).fuse(
+        Solid.make_cylinder(0.5 * journal, zt - lt, Plane.XY.offset(lt)))
+    cuts = []
+    if hk.centre_bore > 0:
+        cuts.append(Solid.make_cylinder(0.5 * float(hk.centre_bore), zt + 2.0, Plane.XY.offset(-1.0)))
+    for k in range(int(nh)):
+        a = TWO_PI * k / nh
+        c = (0.5 * hub_circle * math.cos(a), 0.5 * hub_circle * math.sin(a))
+        cuts.append(Solid.make_cylinder(0.5 * float(hk.hub_insert[0]), lt + 1.0, Plane((c[0], c[1], -1.0))))
+        cuts.append(Solid.make_cylinder(0.5 * float(hole), zt - lt + 1.0, Plane((c[0], c[1], lt))))
+    for k in range(int(nl)):
+        a = math.pi / nl + TWO_PI * k / nl
+        c = (0.5 * load_circle * math.cos(a), 0.5 * load_circle * math.sin(a))
+        cuts.append(Solid.make_cylinder(0.5 * float(load_hole), lz + 1.0, Plane((c[0], c[1], -1.0))))
+    cut = cuts[0]
+    for c in cuts[1:]:
+        cut = cut.fuse(c)
+    return _one_solid(body.cut(cut), "output_hub")
 
 
 # --- files --------------------------------------------------------------------------------------------
@@ -405,12 +459,24 @@ def step_shapes(model: GearModel) -> StepSet:
     elif len(wp.centers):
         parts += rollers_solids(model)
     assembly = Compound(children=parts, label="assembly")
-    return StepSet({"flexspline.step": flex, "circular_spline.step": cs, "assembly.step": assembly},
-                   {"flexspline": tooth.fit.deviation, "circular_spline": cs_fit.deviation})
+    shapes = {"flexspline.step": flex, "circular_spline.step": cs, "assembly.step": assembly}
+    wg = wave_generator_solids(model)
+    if wg:
+        shapes["wave_generator.step"] = wg[0] if len(wg) == 1 else Compound(children=wg, label="wave_generator")
+    if model.housing is not None:
+        shapes["output_hub.step"] = output_hub_solid(model)
+    return StepSet(shapes, {"flexspline": tooth.fit.deviation, "circular_spline": cs_fit.deviation})
 
 
-#: The files :func:`write` writes, in the output folder.
-STEP_FILES = ("flexspline.step", "circular_spline.step", "assembly.step")
+def step_names(model: GearModel) -> list[str]:
+    """The files of ``step/`` that :func:`step_shapes` makes for this model, without making them."""
+    wp = model.wave_parts
+    names = ["flexspline.step", "circular_spline.step", "assembly.step"]
+    if wp.profile is not None or len(wp.centers):
+        names.append("wave_generator.step")
+    if model.housing is not None:
+        names.append("output_hub.step")
+    return names
 
 
 def write(model: GearModel, out_dir: str | Path, force: bool = False) -> tuple[list[Path], StepSet]:
@@ -420,7 +486,7 @@ def write(model: GearModel, out_dir: str | Path, force: bool = False) -> tuple[l
     as it was."""
     out = Path(out_dir)
     with OutputFolder(out, owner="step", force=force) as folder:
-        folder.check(f"{STEP_DIR}/{name}" for name in STEP_FILES)
+        folder.check(f"{STEP_DIR}/{name}" for name in step_names(model))
         st = step_shapes(model)
         with tempfile.TemporaryDirectory(prefix="hdgear-step-") as tmp:
             files = {f"{STEP_DIR}/{name}": step_bytes(shape, Path(tmp) / name) for name, shape in st.shapes.items()}
