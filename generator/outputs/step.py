@@ -78,9 +78,20 @@ class FlankFit:
     points: np.ndarray      # (n, 2) gear frame
     tangents: np.ndarray    # (n, 2)
     deviation: float        # largest distance of the exact flank's probes from the B-spline [mm]
+    #: Where the flank has corners: one edge per (points, tangents) piece, the pieces meeting in a
+    #: point with each its own tangent; None: one smooth chain (_splines).
+    segments: tuple | None = None
 
     def edges(self, z: float = 0.0, mirror: bool = False, reverse: bool = False) -> list[Edge]:
         return _splines(self.points, self.tangents, z, mirror, reverse)
+
+    def chain(self, z: float = 0.0, flip_y: bool = False, reverse: bool = False) -> list[Edge]:
+        """The flank's edges at height z, mirrored in the x axis where `flip_y`, run backwards where `reverse`."""
+        f = np.array([1.0, -1.0]) if flip_y else np.array([1.0, 1.0])
+        if self.segments is None:
+            return _splines(self.points * f, self.tangents * f, z, reverse=reverse)
+        segs = self.segments[::-1] if reverse else self.segments
+        return [_spline(p * f, t * f, z, reverse=reverse) for p, t in segs]
 
 
 def _splines(points, tangents, z=0.0, mirror=False, reverse=False, periodic=False) -> list[Edge]:
@@ -113,13 +124,26 @@ def _deviation(edges: list[Edge], exact: np.ndarray) -> float:
     """Largest distance of the points `exact` (n, 2), at z = 0, from the chain of edges [mm]
     (OCC's projection onto each edge's curve, the nearest edge's)."""
     curves = [BRep_Tool.Curve_s(e.wrapped, 0.0, 1.0) for e in edges]
+    # each edge's box, 10 um wider than its ends and control points reach: a point farther than the
+    # bound from every box is projected onto all edges (so the answer never depends on the boxes)
+    boxes = []
+    for e in edges:
+        bb = e.bounding_box()
+        boxes.append((bb.min.X - 0.01, bb.min.Y - 0.01, bb.max.X + 0.01, bb.max.Y + 0.01))
+    boxes = np.array(boxes)
     worst = 0.0
     for x, y in exact:
+        near = np.flatnonzero((boxes[:, 0] <= x) & (x <= boxes[:, 2]) & (boxes[:, 1] <= y) & (y <= boxes[:, 3]))
         best = math.inf
-        for c in curves:
-            proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), c)
+        for i in near:
+            proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), curves[i])
             if proj.NbPoints():
                 best = min(best, proj.LowerDistance())
+        if best > 0.01:         # not within any box's margin: every edge
+            for c in curves:
+                proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), c)
+                if proj.NbPoints():
+                    best = min(best, proj.LowerDistance())
         worst = max(worst, best)
     return worst
 
@@ -300,14 +324,15 @@ def circular_spline_outline(model: GearModel, z: float) -> tuple[Wire, FlankFit]
     r_a, r_f = float(cs.tip_radius), float(cs.root_radius)
     fit = fitted_flank(cs_flank_points(cs, r_a, r_f))
     psi_a, psi_f = float(cs.space_half_angle(r_a)), float(cs.space_half_angle(r_f))
-    pitch = TWO_PI / cs.teeth
+    teeth = cs.teeth
+    pitch = TWO_PI / teeth
     edges = []
-    for k in range(cs.teeth):
+    for k in range(teeth):
         a = k * pitch
         loc = Location((0, 0, 0), (0, 0, 1), math.degrees(a))
         # the -psi flank is the +psi flank mirrored in the x axis (tip to root: its own direction)
-        minus = _splines(fit.points * [1.0, -1.0], fit.tangents * [1.0, -1.0], z)
-        plus = _splines(fit.points, fit.tangents, z, reverse=True)
+        minus = fit.chain(z, flip_y=True)
+        plus = fit.chain(z, reverse=True)
         edges += [e.moved(loc) for e in (*minus, _arc(r_f, -psi_f, psi_f, z), *plus)]
         edges.append(_arc(r_a, a + psi_a, a + pitch - psi_a, z))
     return Wire(edges), fit
@@ -320,10 +345,12 @@ def circular_spline_solid(model: GearModel, z0: float = 0.0) -> tuple[Solid, Fla
     cs = model.circular_spline
     width = float(model.gear_set["flexspline.width"])
     hole, fit = circular_spline_outline(model, z0)
-    R = float(cs.root_radius) + float(model.cs_rim_width)
+    # the root circle the rim stands on: a conjugate space's last row (circular_spline.scad's _root)
+    root = float(model.cs_space[-1, 0]) if model.cs_space is not None else float(cs.root_radius)
+    R = root + float(model.cs_rim_width)
     count, d = model.cs_bolts
     inner = [hole]
-    c = 0.5 * (R + float(cs.root_radius))
+    c = 0.5 * (R + root)
     for k in range(int(count)):
         a = TWO_PI * k / count
         inner.append(Wire([Edge.make_circle(0.5 * d, Plane((c * math.cos(a), c * math.sin(a), z0)))]))
