@@ -1,6 +1,6 @@
 """STEP files of the gears, from a CAD kernel (build123d on OpenCASCADE), for CAD and CAM.
 
-``make step`` (``python -m generator.outputs.step CONFIG OUT``) writes ``OUT/step/``:
+``hdgear step CONFIG --out OUT`` (``make step``) writes ``OUT/step/``:
 
 * ``flexspline.step``: the flexspline cup with its teeth as machined (undeformed), the shape of
   ``print/flexspline.scad`` (scad/flexspline.scad's ``hd_flexspline_cup``) with exact surfaces;
@@ -23,6 +23,10 @@ tooth, carried by one rigid transform to its root point on the deformed neutral 
 length, turned by lambda: :func:`generator.geometry.tooth_placement.place_teeth`); its inner wall
 a periodic B-spline through the inner wall's points (``GearModel.inner``).
 
+* ``wave_generator.step``: a cam type's cam profile extruded, or the bearings of a roller or disk
+  type (:func:`wave_generator_solids`);
+* ``output_hub.step``: the printed kit's output hub from its record's dimensions (:func:`output_hub_solid`).
+
 Kit parts that are SCAD polyhedra of the printed kit (the roller carrier, the housing, ...) get no
 STEP here: they are built point for point in OpenSCAD, and a STEP is written only for a part that
 is a true solid of the same shape.
@@ -30,9 +34,7 @@ is a true solid of the same shape.
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 import tempfile
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -44,13 +46,10 @@ from OCP.BRep import BRep_Tool
 from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve
 from OCP.gp import gp_Pnt
 
-from generator.config.reader import load_config
 from generator.design.gear_design import design_of
-from generator.foundation.errors import HdgearError
 from generator.foundation.fileio import OutputFolder
 from generator.geometry.curve import TWO_PI
 from generator.geometry.tooth_placement import place_teeth
-from generator.kit.build import build_model
 from generator.kit.model import GearModel
 
 #: The STEP files' folder in the output folder.
@@ -79,9 +78,20 @@ class FlankFit:
     points: np.ndarray      # (n, 2) gear frame
     tangents: np.ndarray    # (n, 2)
     deviation: float        # largest distance of the exact flank's probes from the B-spline [mm]
+    #: Where the flank has corners: one edge per (points, tangents) piece, the pieces meeting in a
+    #: point with each its own tangent; None: one smooth chain (_splines).
+    segments: tuple | None = None
 
     def edges(self, z: float = 0.0, mirror: bool = False, reverse: bool = False) -> list[Edge]:
         return _splines(self.points, self.tangents, z, mirror, reverse)
+
+    def chain(self, z: float = 0.0, flip_y: bool = False, reverse: bool = False) -> list[Edge]:
+        """The flank's edges at height z, mirrored in the x axis where `flip_y`, run backwards where `reverse`."""
+        f = np.array([1.0, -1.0]) if flip_y else np.array([1.0, 1.0])
+        if self.segments is None:
+            return _splines(self.points * f, self.tangents * f, z, reverse=reverse)
+        segs = self.segments[::-1] if reverse else self.segments
+        return [_spline(p * f, t * f, z, reverse=reverse) for p, t in segs]
 
 
 def _splines(points, tangents, z=0.0, mirror=False, reverse=False, periodic=False) -> list[Edge]:
@@ -114,13 +124,26 @@ def _deviation(edges: list[Edge], exact: np.ndarray) -> float:
     """Largest distance of the points `exact` (n, 2), at z = 0, from the chain of edges [mm]
     (OCC's projection onto each edge's curve, the nearest edge's)."""
     curves = [BRep_Tool.Curve_s(e.wrapped, 0.0, 1.0) for e in edges]
+    # each edge's box, 10 um wider than its ends and control points reach: a point farther than the
+    # bound from every box is projected onto all edges (so the answer never depends on the boxes)
+    boxes = []
+    for e in edges:
+        bb = e.bounding_box()
+        boxes.append((bb.min.X - 0.01, bb.min.Y - 0.01, bb.max.X + 0.01, bb.max.Y + 0.01))
+    boxes = np.array(boxes)
     worst = 0.0
     for x, y in exact:
+        near = np.flatnonzero((boxes[:, 0] <= x) & (x <= boxes[:, 2]) & (boxes[:, 1] <= y) & (y <= boxes[:, 3]))
         best = math.inf
-        for c in curves:
-            proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), c)
+        for i in near:
+            proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), curves[i])
             if proj.NbPoints():
                 best = min(best, proj.LowerDistance())
+        if best > 0.01:         # not within any box's margin: every edge
+            for c in curves:
+                proj = GeomAPI_ProjectPointOnCurve(gp_Pnt(float(x), float(y), 0.0), c)
+                if proj.NbPoints():
+                    best = min(best, proj.LowerDistance())
         worst = max(worst, best)
     return worst
 
@@ -301,14 +324,15 @@ def circular_spline_outline(model: GearModel, z: float) -> tuple[Wire, FlankFit]
     r_a, r_f = float(cs.tip_radius), float(cs.root_radius)
     fit = fitted_flank(cs_flank_points(cs, r_a, r_f))
     psi_a, psi_f = float(cs.space_half_angle(r_a)), float(cs.space_half_angle(r_f))
-    pitch = TWO_PI / cs.teeth
+    teeth = cs.teeth
+    pitch = TWO_PI / teeth
     edges = []
-    for k in range(cs.teeth):
+    for k in range(teeth):
         a = k * pitch
         loc = Location((0, 0, 0), (0, 0, 1), math.degrees(a))
         # the -psi flank is the +psi flank mirrored in the x axis (tip to root: its own direction)
-        minus = _splines(fit.points * [1.0, -1.0], fit.tangents * [1.0, -1.0], z)
-        plus = _splines(fit.points, fit.tangents, z, reverse=True)
+        minus = fit.chain(z, flip_y=True)
+        plus = fit.chain(z, reverse=True)
         edges += [e.moved(loc) for e in (*minus, _arc(r_f, -psi_f, psi_f, z), *plus)]
         edges.append(_arc(r_a, a + psi_a, a + pitch - psi_a, z))
     return Wire(edges), fit
@@ -321,10 +345,12 @@ def circular_spline_solid(model: GearModel, z0: float = 0.0) -> tuple[Solid, Fla
     cs = model.circular_spline
     width = float(model.gear_set["flexspline.width"])
     hole, fit = circular_spline_outline(model, z0)
-    R = float(cs.root_radius) + float(model.cs_rim_width)
+    # the root circle the rim stands on: a conjugate space's last row (circular_spline.scad's _root)
+    root = float(model.cs_space[-1, 0]) if model.cs_space is not None else float(cs.root_radius)
+    R = root + float(model.cs_rim_width)
     count, d = model.cs_bolts
     inner = [hole]
-    c = 0.5 * (R + float(cs.root_radius))
+    c = 0.5 * (R + root)
     for k in range(int(count)):
         a = TWO_PI * k / count
         inner.append(Wire([Edge.make_circle(0.5 * d, Plane((c * math.cos(a), c * math.sin(a), z0)))]))
@@ -367,7 +393,7 @@ def rollers_solids(model: GearModel) -> list[Solid]:
     out = []
     for i, (x, y) in enumerate(np.asarray(wp.centers, float)):
         s = Solid.make_cylinder(float(wp.radius), h, Plane((float(x), float(y), 0.5 * (width - h))))
-        s.label = f"roller_{i + 1}"
+        s.label = f"{'disk' if wp.kind == 'disks' else 'roller'}_{i + 1}"
         out.append(s)
     return out
 
@@ -378,6 +404,56 @@ def cam_solid(model: GearModel) -> Solid:
     wp = model.wave_parts
     wire = _closed_curve(wp.profile)
     return _one_solid(_prism(wire, float(model.gear_set["flexspline.width"])), "wave_generator")
+
+
+def wave_generator_solids(model: GearModel) -> list[Solid]:
+    """``step/wave_generator.step``: what of the wave generator is a true solid of its shape.
+
+    A cam type: the cam profile (the deformed inner wall moved in by the race gap, ``wp.profile``)
+    as a periodic B-spline through its points, extruded over the face width: the outline to cut or
+    machine a cam from, without the printed part's bore and clamp. A roller or disk type: its
+    bought bearings' outer races at angle 0, as in the assembly. The printed roller carrier and
+    the disks' eccentric hub get none (the README says why)."""
+    wp = model.wave_parts
+    if wp.profile is not None:
+        return [cam_solid(model)]
+    return rollers_solids(model)
+
+
+def output_hub_solid(model: GearModel) -> Solid:
+    """lib/housing.scad's hd_output_hub from the record's dimensions (``GearModel.housing``), with
+    exact circles where the SCAD has polygons: the load disc (diameter load_disc, load_thickness
+    high, its load face at z = 0) and the journal on it (the output bearing's bore less the
+    journal fit, up to the flexspline's hub), less the centre bore, the hub bolts' insert holes
+    (through the disc) and their holes (through the journal) at 360 k / n deg, and the blind load
+    holes (load_depth from the load face, capped by the journal where they lie under it) at
+    180 / n + 360 k / n deg, as output_hub.scad calls it."""
+    hk = model.housing
+    lt = float(hk.load_thickness)
+    zt = lt + float(-hk.z_load - hk.load_thickness)          # output_hub.scad's journal_height on the disc
+    journal = float(hk.journal)
+    nh, hole, hub_circle = hk.hub_bolts
+    nl, load_hole, load_circle = hk.load_bolts
+    capped = load_circle / 2 < journal / 2
+    lz = lt if capped else float(hk.load_depth or lt)
+    body = Solid.make_cylinder(0.5 * float(hk.load_disc), lt).fuse(
+        Solid.make_cylinder(0.5 * journal, zt - lt, Plane.XY.offset(lt)))
+    cuts = []
+    if hk.centre_bore > 0:
+        cuts.append(Solid.make_cylinder(0.5 * float(hk.centre_bore), zt + 2.0, Plane.XY.offset(-1.0)))
+    for k in range(int(nh)):
+        a = TWO_PI * k / nh
+        c = (0.5 * hub_circle * math.cos(a), 0.5 * hub_circle * math.sin(a))
+        cuts.append(Solid.make_cylinder(0.5 * float(hk.hub_insert[0]), lt + 1.0, Plane((c[0], c[1], -1.0))))
+        cuts.append(Solid.make_cylinder(0.5 * float(hole), zt - lt + 1.0, Plane((c[0], c[1], lt))))
+    for k in range(int(nl)):
+        a = math.pi / nl + TWO_PI * k / nl
+        c = (0.5 * load_circle * math.cos(a), 0.5 * load_circle * math.sin(a))
+        cuts.append(Solid.make_cylinder(0.5 * float(load_hole), lz + 1.0, Plane((c[0], c[1], -1.0))))
+    cut = cuts[0]
+    for c in cuts[1:]:
+        cut = cut.fuse(c)
+    return _one_solid(body.cut(cut), "output_hub")
 
 
 # --- files --------------------------------------------------------------------------------------------
@@ -410,44 +486,38 @@ def step_shapes(model: GearModel) -> StepSet:
     elif len(wp.centers):
         parts += rollers_solids(model)
     assembly = Compound(children=parts, label="assembly")
-    return StepSet({"flexspline.step": flex, "circular_spline.step": cs, "assembly.step": assembly},
-                   {"flexspline": tooth.fit.deviation, "circular_spline": cs_fit.deviation})
+    shapes = {"flexspline.step": flex, "circular_spline.step": cs, "assembly.step": assembly}
+    wg = wave_generator_solids(model)
+    if wg:
+        shapes["wave_generator.step"] = wg[0] if len(wg) == 1 else Compound(children=wg, label="wave_generator")
+    if model.housing is not None:
+        shapes["output_hub.step"] = output_hub_solid(model)
+    return StepSet(shapes, {"flexspline": tooth.fit.deviation, "circular_spline": cs_fit.deviation})
+
+
+def step_names(model: GearModel) -> list[str]:
+    """The files of ``step/`` that :func:`step_shapes` makes for this model, without making them."""
+    wp = model.wave_parts
+    names = ["flexspline.step", "circular_spline.step", "assembly.step"]
+    if wp.profile is not None or len(wp.centers):
+        names.append("wave_generator.step")
+    if model.housing is not None:
+        names.append("output_hub.step")
+    return names
 
 
 def write(model: GearModel, out_dir: str | Path, force: bool = False) -> tuple[list[Path], StepSet]:
     """Write ``step/*.step`` into the output folder, all or nothing (its manifest, owner "step");
-    return the paths and the shapes with their fits."""
+    return the paths and the shapes with their fits. A file in the way that hdgear did not write
+    stops it before the kernel starts (a minute for the demo); a kernel failure leaves the folder
+    as it was."""
     out = Path(out_dir)
-    st = step_shapes(model)          # every shape first: a kernel failure leaves the folder as it was
-    with tempfile.TemporaryDirectory(prefix="hdgear-step-") as tmp:
-        files = {f"{STEP_DIR}/{name}": step_bytes(shape, Path(tmp) / name) for name, shape in st.shapes.items()}
     with OutputFolder(out, owner="step", force=force) as folder:
+        folder.check(f"{STEP_DIR}/{name}" for name in step_names(model))
+        st = step_shapes(model)
+        with tempfile.TemporaryDirectory(prefix="hdgear-step-") as tmp:
+            files = {f"{STEP_DIR}/{name}": step_bytes(shape, Path(tmp) / name) for name, shape in st.shapes.items()}
         for rel, data in files.items():
             folder.put(rel, data)
         folder.commit()
     return [out / rel for rel in files], st
-
-
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="hdgear step", description="STEP files of the gears (build123d / OpenCASCADE)")
-    p.add_argument("config")
-    p.add_argument("out")
-    p.add_argument("--set", action="append", default=[])
-    a = p.parse_args(argv)
-    try:
-        gs = load_config(a.config, a.set)
-        model = build_model(gs)
-        paths, st = write(model, a.out)
-    except HdgearError as e:
-        print(f"hdgear: error: {e}", file=sys.stderr)
-        return 2
-    for f in paths:
-        print(f)
-    for name, dev in st.fits.items():
-        print(f"hdgear: {name}: flank B-spline within {dev * 1e3:.4f} um of the exact flank (sampled between "
-              f"the interpolation points)", file=sys.stderr)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
