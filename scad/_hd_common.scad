@@ -32,6 +32,11 @@ function _hd_frag(r, fn=undef) =
     : $fn > 0 ? max(3, floor($fn))
     : ceil(max(min(360 / $fa, r * 2 * PI / $fs), 5));
 
+// The width across the flats of a circle(d = d) as OpenSCAD draws it: a polygon of _hd_frag(d / 2) sides
+// (the caller's $fn, $fa, $fs), its corners on the circle: d cos(180 / sides). The part files' asserts
+// hold a hole's flats against the screw or shaft that passes it.
+function _hd_hole_flats(d) = d * cos(180 / _hd_frag(d / 2));
+
 // The 2D input hole at the origin: with hex, a hexagon of hex across flats (flats parallel to
 // the x axis); else a circle of diameter bore, with bore_flat cut to a D-bore (flat on +x at
 // distance bore_flat from the centre).  No checks; the body of hd_wave_generator_bore2d().

@@ -202,7 +202,7 @@ module hd_circular_spline2d(mod, teeth, pressure_angle=20, profile_shift=0, back
     R = rf + _hd_cs_rim(mod, rim_width);
     holes = _hd_cs_bolt_holes(bolt_holes, rf, R, "hd_circular_spline2d()");
     n_out = $fn > 0 ? max(3, $fn) : max(2 * teeth, _hd_cs_fragments(R));
-    n_hole = $fn > 0 ? max(3, $fn) : max(24, _hd_cs_fragments(holes[1] / 2));
+    n_hole = _hd_cs_hole_sides(holes[1]);
     difference() {
         circle(r = R, $fn = n_out);
         polygon(hd_circular_spline_points(mod, teeth, pressure_angle, profile_shift, backlash,
@@ -345,6 +345,13 @@ function _hd_cs_rim(mod, rim_width) = is_undef(rim_width) ? 4 * mod : rim_width;
 // _hd_frag() in _hd_common.scad, kept here so that circular_spline.scad and involute.scad
 // alone stay a self-contained folder.
 function _hd_cs_fragments(r) = ceil(max(min(360 / $fa, r * 2 * PI / $fs), 5));
+
+// The sides of a bolt hole of diameter d: $fn, else at least 24 (OpenSCAD's count from $fa/$fs if more).
+function _hd_cs_hole_sides(d) = $fn > 0 ? max(3, $fn) : max(24, _hd_cs_fragments(d / 2));
+
+// The width across the flats of a bolt hole of diameter d as drawn: d cos(180 / sides), its corners on
+// the circle (the part files' asserts hold it against the screws that pass the rim).
+function _hd_cs_hole_flats(d) = d * cos(180 / _hd_cs_hole_sides(d));
 
 function _hd_cs_check_rim(rim_width, who) =
     assert(is_undef(rim_width) || (is_num(rim_width) && rim_width > 0),

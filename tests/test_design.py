@@ -87,10 +87,12 @@ REFUSED = {
     "z1 = 30, module 2: the assembly's loft": (
         ["flexspline.teeth=30", "circular_spline.teeth=32", "flexspline.module=2", "flexspline.material=\"TPU\"",
          "wave_generator.roller_bearing=\"auto\""], "wave_generator.max_deformation: the teeth turn", True),
-    "z1 = 30, module 2, w0 0.8: no output bearing fits the kit's hub": (
+    # (its 21 mm hub has no output bearing either: the spacer's foot, checked first, is what the line names;
+    # the bearing's own refusal: test_no_output_bearing_under_a_small_hub)
+    "z1 = 30, module 2, w0 0.8: no room for the spacer's foot under the hub bolts": (
         ["flexspline.teeth=30", "circular_spline.teeth=32", "flexspline.module=2", "flexspline.material=\"TPU\"",
          "wave_generator.roller_bearing=\"auto\"", "wave_generator.max_deformation=0.8"],
-        "flexspline.module: the printed kit's output bearing", False),
+        "printing.screw: the spacer's foot under the cup's hub bolt heads", False),
     "a rim too narrow for the housing's screws": (
         ["circular_spline.rim_width=0.8"], "circular_spline.rim_width: the housing's screw holes", False),
     "odd z2 - z1": (["circular_spline.teeth=101"], "circular_spline.teeth: must be greater than flexspline.teeth by 2, 4, 6 or 8", True),
@@ -320,3 +322,15 @@ def test_rendered_profiles_keep_the_backlash(capsys, tmp_path):
     # ... because the loss is real and the design's bound covers it (export resolution 2e-5 mm).
     assert rendered < computed
     assert computed - rendered <= design.emitted_backlash_loss + 2e-5, (computed, rendered)
+
+
+def test_no_output_bearing_under_a_small_hub():
+    """The printed kit's output bearing (housing.output_bearing) under the 21 mm hub of a 60 mm cup with
+    M3 hub bolts on a 13.5 mm circle: no 68xx bore takes the journal round them, one line naming the
+    gear's size; with walls too thick for the smallest bore that would take the bolts, the nozzle."""
+    from generator.foundation.errors import GeometryError
+    from generator.kit.housing import output_bearing
+    with pytest.raises(GeometryError, match=r"^flexspline\.module: the printed kit's output bearing does not fit"):
+        output_bearing((6, 3.4, 13.5), 21.0, 0.8)
+    b = output_bearing((6, 3.4, 22.0), 38.0, 0.8)
+    assert b.bore - 0.2 >= 22.0 + 3.4 + 1.6 and b.inner_race <= 38.0
