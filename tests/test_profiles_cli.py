@@ -170,7 +170,10 @@ def boundary_gap(hole: np.ndarray, ring: np.ndarray, hole_tree=None, hole_polygo
     return float(min(d1, np.min(d2)))
 
 
-@pytest.mark.parametrize("example, profile, step", [(PAPER, "s-tooth", 1), (DEMO, "double-arc", 2), (DEMO, "involute", 2)])
+# The paper's S tooth at all 72 angles (its closest pair, 17 s) is make test-ranges'; make test checks it at
+# every 6th angle (12 of them, the 0 deg pair among them).
+@pytest.mark.parametrize("example, profile, step", [pytest.param(PAPER, "s-tooth", 1, marks=pytest.mark.ranges),
+                                                    (PAPER, "s-tooth", 6), (DEMO, "double-arc", 2), (DEMO, "involute", 2)])
 @pytest.mark.slow
 def test_emitted_data_does_not_overlap_at_72_phases(example, profile, step):
     """The hole circular_spline.scad builds from the emitted rows, and the deformed flexspline
