@@ -707,11 +707,11 @@ def running_text(mc: Mechanics, run: dict) -> str:
             f"running ratcheting torque, the static skip above the upper)")
 
 
-def ratcheting_torque(mc: Mechanics) -> float:
-    """Output torque [N mm] the teeth carry at most along the progressive skip (:func:`skip_path`) until
-    the skip has run to the major axis or the ring has wound a whole pitch on: the largest torque at the
-    end of a stretch."""
-    path = skip_path(mc)
+def ratcheting_torque(mc: Mechanics, path: list[dict] | None = None) -> float:
+    """Output torque [N mm] the teeth carry at most along the progressive skip (:func:`skip_path`; ``path``:
+    that path, when at hand) until the skip has run to the major axis or the ring has wound a whole pitch
+    on: the largest torque at the end of a stretch."""
+    path = skip_path(mc) if path is None else path
     return max((p["torque"] for p in path), default=0.0)
 
 
@@ -870,8 +870,8 @@ def rate(design, torque: float | None = None, speed_rpm: float = SPEED_RPM, life
     gs = design.gs
     mc = mechanics(design, level)
     path = skip_path(mc)
-    t_r = max((p["torque"] for p in path), default=0.0)      # ratcheting_torque(mc), its path kept
-    run = running_skip(mc, path[-1]["slide"] if path else math.inf, path)
+    t_r = ratcheting_torque(mc, path)
+    run = running_skip(mc, path=path)
     t_b = buckling_torque(design)
     t_f = rated_torque(mc, design, life_h, speed_rpm)
     T = t_f if torque is None else torque * 1e3
