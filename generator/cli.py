@@ -483,16 +483,9 @@ def cmd_rate(args) -> int:
                         f"{', '.join(measured_key(x['row']) for x in r['rows'])}")
     arm_text = None
     if gs.printed and gs["kit.measuring"]:   # the printed kit's torque arm, at the most the drive carries (generator/ratings/arm.py)
-        from generator.kit.build import build_model
-        from generator.ratings.arm import arm_line, arm_strength, drive_limit
-        t_lim, limit = drive_limit(r)
-        try:
-            model = build_model(gs)
-        except HdgearError:   # the gears are rated all the same; `hdgear check` names the kit's field
-            r["torque_arm"] = None
-        else:
-            r["torque_arm"] = arm_strength(model, t_lim, limit)
-            arm_text = arm_line(r["torque_arm"])
+        from generator.ratings.arm import arm_line, kit_arm
+        r["torque_arm"] = kit_arm(gs, r)          # None where the kit does not build
+        arm_text = arm_line(r["torque_arm"]) if r["torque_arm"] else None
     if args.format == "json":
         print(_json(r))
         return 0

@@ -24,12 +24,11 @@ from generator.analysis.perimeters import perimeter_table
 from generator.outputs.compare_plot import plot_deviations
 from generator.outputs.rating_plot import stress_plot, torque_twist_plot
 from generator.design.gear_design import design_of
-from generator.foundation.errors import HdgearError
 from generator.kit.build import build_model
 from generator.kit.output_load import output_capacity
 from generator.kit.parts import part
 from generator.ratings import rate as RT
-from generator.ratings.arm import arm_line, arm_strength, drive_limit
+from generator.ratings.arm import arm_line, kit_arm
 from generator.ratings.fe import CHECK_LEVEL
 from generator.ratings.stress import tooth_ring_stress
 from generator.ratings.table import CAVEAT, table_rows
@@ -230,13 +229,10 @@ def _ratings_blocks(gs, folder: OutputFolder, fmt: str, files: list) -> tuple[li
     t_rated = next(x["value"] for x in rating["rows"] if x["row"] == "rated torque") * 1e3
     t_ratchet = next(x["value"] for x in rating["rows"] if x["row"] == "ratcheting torque") * 1e3
     lines = [rating["lowest_line"]]
-    arm = None
-    if gs.printed and gs["kit.measuring"]:   # the printed kit's torque arm (docs/printing.md, "Measure your drive")
-        try:
-            arm = arm_strength(build_model(gs), *drive_limit(rating))
-            lines.append(arm_line(arm))
-        except HdgearError:   # the kit does not build: `hdgear check` names its field
-            pass
+    # the printed kit's torque arm (docs/printing.md, "Measure your drive"); None where the kit does not build
+    arm = kit_arm(gs, rating) if gs.printed and gs["kit.measuring"] else None
+    if arm:
+        lines.append(arm_line(arm))
     B.append(("ul", lines))
     tt = f"torque_twist.{fmt}"
     with folder.staging_path(tt) as path:

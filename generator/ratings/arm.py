@@ -20,6 +20,8 @@ than the filament (the in-plane load runs along the layers, their strong directi
 from __future__ import annotations
 
 from generator.foundation.catalogue import SCREWS
+from generator.foundation.errors import HdgearError
+from generator.kit.build import build_model
 from generator.kit.parts.measuring import ARM_MARGIN, PETG_YIELD, measuring_dims
 
 #: PETG_YIELD: tensile yield strength of PETG printed flat, loaded along the layers [MPa], 47 +- 2 MPa
@@ -60,6 +62,17 @@ def arm_strength(model, torque_nmm: float, limit: str = "ratcheting") -> dict:
     return {"torque_n_m": torque_nmm / 1e3, "limit": limit, "bar_root_mpa": bar, "bolt_bearing_mpa": bearing, "bolt_force_n": Fb,
             "margin": margin, "ok": margin >= MARGIN, "yield_mpa": PETG_YIELD,
             "holes": [{"radius_mm": r, "force_n": torque_nmm / r, "kg": torque_nmm / r / G} for r in md.load_holes]}
+
+
+def kit_arm(gs, rating: dict) -> dict | None:
+    """The printed kit's torque arm of gear set `gs` at the most its drive passes on (:func:`drive_limit` of
+    ``rate``'s `rating`), as :func:`arm_strength`; None where the kit does not build (the gears are rated
+    all the same; `hdgear check` names the kit's field). For a kit built with kit.measuring."""
+    try:
+        model = build_model(gs)
+    except HdgearError:
+        return None
+    return arm_strength(model, *drive_limit(rating))
 
 
 def arm_line(a: dict) -> str:
