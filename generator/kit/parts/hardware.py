@@ -449,19 +449,27 @@ def _clamp_rows(m, alone: bool):
     out = [row("buy", f"set screw {cl.screw} x {cl.length}", 1, "hexagon socket set screw, cup point (DIN 916)",
                use, designation=f"ISO 4029 {cl.screw} x {cl.length}")]
     if cl.insert is not None and not (alone and _clamp_insert(m)):
-        ins = INSERT[cl.screw]
-        out.append(row("buy", f"heat-set insert {cl.screw}", 1, f"brass, knurled, {ins[1]:g} mm long, for a {ins[0]:g} mm "
-                       "printed hole", "in the wave generator's clamp boss (pressed in radially from the boss's face, "
-                       "flush with it)", designation=f"heat-set insert {cl.screw} x {ins[1]:g}"))
+        spec, designation = _insert_item(cl.screw)
+        out.append(row("buy", f"heat-set insert {cl.screw}", 1, spec, f"in {CLAMP_INSERT_AT})",
+                       designation=designation))
     if cl.insert is None and not (alone and _clamp_nut(m)):
         out.append(_nut(cl.screw, 1, f"in the wave generator's clamp: the slot open at {where}'s "
                         f"{'top face' if not cl.pocket else 'end away from the motor'}"))
     return out
 
 
+#: Where the clamp's heat-set insert goes (its BOM rows, alone or merged with the kit's inserts).
+CLAMP_INSERT_AT = "the wave generator's clamp boss (pressed in radially from the boss's face, flush with it"
+
+
+def _insert_item(size: str) -> tuple[str, str]:
+    """A heat-set insert's BOM description and designation, from INSERT's printed hole and length."""
+    hole, length = INSERT[size]
+    return f"brass, knurled, {length:g} mm long, for a {hole:g} mm printed hole", f"heat-set insert {size} x {length:g}"
+
+
 def _insert_rows(m):
     hk = m.housing
-    ins = INSERT[hk.load_screw]
     n_ledge = 0 if hk.ledge_tapped else hk.bolt_count
     nh = hk.hub_bolts[0]
     hb = next(s for s in hk.screws if s.use.startswith("flexspline hub"))
@@ -469,10 +477,10 @@ def _insert_rows(m):
     # the hub bolts' inserts are the load face's (one size: printing.screw), so one row; the clamp's too
     ci = _clamp_insert(m) if _one_type(m) else 0
     cl = hk.clamp
-    clamp_use = (f", 1 in the wave generator's clamp boss (pressed in radially from the boss's face, flush with it; "
+    clamp_use = (f", 1 in {CLAMP_INSERT_AT}; "
                  f"the set screw engages it {cl.engaged:g} mm, {cl.engaged / m.screw.diameter:.2f} d)") if ci else ""
-    return [row("buy", f"heat-set insert {hk.load_screw}", n_ledge + nh + hk.load_bolts[0] + ci,
-                f"brass, knurled, {ins[1]:g} mm long, for a {ins[0]:g} mm printed hole",
+    spec, designation = _insert_item(hk.load_screw)
+    return [row("buy", f"heat-set insert {hk.load_screw}", n_ledge + nh + hk.load_bolts[0] + ci, spec,
                 (f"{n_ledge} in the housing's ledge, " if n_ledge else "") +
                 f"{nh} in the output hub's hub bolt holes (pressed in from the load face up to the holes' ceiling, "
                 f"{hk.load_thickness - hk.hub_insert[1]:g} mm below the load face; the cup's screws engage "
@@ -480,7 +488,7 @@ def _insert_rows(m):
                 f"{hk.load_bolts[0]} in the output hub's load face (blind holes: a load screw reaches at most "
                 f"{hk.load_screw_max:g} mm into the hub, so its length is at most what it clamps + {hk.load_screw_max:g} mm)"
                 + clamp_use,
-                designation=f"heat-set insert {hk.load_screw} x {ins[1]:g}")]
+                designation=designation)]
 
 
 def gauge_gap(m) -> float | None:
