@@ -45,7 +45,8 @@ from generator.foundation.errors import HdgearError
 from generator.foundation.fileio import OutputFolder, write_atomic
 from generator.kit.parts import Kind, part, parts_for, record_name
 from generator.outputs.bom import bom
-from generator.outputs.print_mass import DENSITY, format_seconds, gcode_stats, print_seconds, stl_volume
+from generator.outputs.print_mass import (DENSITY, binary_stl_triangles, format_seconds, gcode_stats, print_seconds,
+                                          stl_volume)
 
 ROOT = Path(__file__).resolve().parents[2]
 PROFILES = ROOT / "profiles"
@@ -243,12 +244,10 @@ def _pack(group: list[Item], material: str, settings: dict, bed, gap: float, mar
 
 def read_stl(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """A binary STL's vertices (shared, n x 3) and triangles (m x 3 indices into them)."""
-    data = Path(path).read_bytes()
-    n = int(np.frombuffer(data[80:84], "<u4")[0])
-    if 84 + 50 * n != len(data):
+    tri = binary_stl_triangles(Path(path).read_bytes())
+    if tri is None:
         raise HdgearError(f"{path}: not a binary STL (make renders them so: make stl)")
-    rec = np.frombuffer(data[84:], np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]), n)
-    pts, tri = np.unique(rec["v"].reshape(-1, 3).astype(float), axis=0, return_inverse=True)
+    pts, tri = np.unique(tri.reshape(-1, 3), axis=0, return_inverse=True)
     return pts, tri.reshape(-1, 3)
 
 

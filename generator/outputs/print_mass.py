@@ -15,16 +15,23 @@ DENSITY = {"PETG": 1.27, "PLA": 1.24, "TPU": 1.21, "nylon": 1.14, "steel": 7.85}
 
 
 
+def binary_stl_triangles(data: bytes) -> np.ndarray | None:
+    """A binary STL's triangles (m x 3 x 3 vertices, float), or None where `data` is not one (its
+    header's count times 50 bytes a facet must be its length)."""
+    if len(data) < 84:
+        return None
+    n = int(np.frombuffer(data[80:84], "<u4")[0])
+    if 84 + 50 * n != len(data):
+        return None
+    rec = np.frombuffer(data[84:], np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]), n)
+    return rec["v"].astype(float)
+
+
 def stl_volume(path: str | Path) -> float:
     """Enclosed volume of a closed STL mesh [mm^3]: the sum of the signed tetrahedra
     (origin, a, b, c), V = sum(a . (b x c)) / 6 (divergence theorem). Binary or ASCII STL."""
     data = Path(path).read_bytes()
-    tri = None
-    if len(data) >= 84:
-        n = int(np.frombuffer(data[80:84], "<u4")[0])
-        if 84 + 50 * n == len(data):
-            rec = np.frombuffer(data[84:], np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]), n)
-            tri = rec["v"].astype(float)
+    tri = binary_stl_triangles(data)
     if tri is None:
         nums = re.findall(rb"vertex\s+(\S+)\s+(\S+)\s+(\S+)", data)
         tri = np.array(nums, float).reshape(-1, 3, 3)
